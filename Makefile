@@ -1,0 +1,39 @@
+# The two commands of the README: `make demo` and `make test`. Both set up what they need.
+SHELL := /bin/bash
+PY ?= python3
+VENV := .venv
+BIN := $(VENV)/bin
+STAMP := $(VENV)/.installed
+
+.PHONY: demo test setup lint typecheck bench clean
+
+$(STAMP): pyproject.toml
+	@# open3d-cpu needs libusb at import time; install it from Debian's packages if missing.
+	@if ! ldconfig -p 2>/dev/null | grep -q 'libusb-1.0.so.0'; then \
+	  echo "installing libusb-1.0-0 (needed by open3d)"; \
+	  (apt-get update -qq && apt-get install -y -qq libusb-1.0-0 >/dev/null) || \
+	  (sudo apt-get update -qq && sudo apt-get install -y -qq libusb-1.0-0 >/dev/null); \
+	fi
+	@test -x $(BIN)/python || $(PY) -m venv $(VENV)
+	$(BIN)/python -m pip install -q --upgrade pip
+	$(BIN)/python -m pip install -q -e '.[test]'
+	@touch $(STAMP)
+
+setup: $(STAMP)
+
+demo: $(STAMP)
+	$(BIN)/frame demo
+
+test: $(STAMP)
+	@$(BIN)/ruff check app tests bench migrations
+	@set +e; $(BIN)/python -m pytest -q $(PYTEST_ARGS); rc=$$?; \
+	 if [ $$rc -eq 5 ]; then echo "pytest collected no tests: failing"; exit 1; fi; exit $$rc
+
+typecheck: $(STAMP)
+	$(BIN)/mypy
+
+bench: $(STAMP)
+	$(BIN)/python bench/metrology_accuracy.py
+
+clean:
+	rm -rf .frame .pytest_cache

@@ -1,0 +1,28 @@
+"""The FastAPI app factory."""
+
+from __future__ import annotations
+
+from fastapi import FastAPI
+
+from app.api import problems
+from app.api.routes import episodes, specifications, work_orders
+from app.bootstrap import Container, bootstrap
+
+
+def create_app(container: Container | None = None) -> FastAPI:
+    """Build the API over a composition root (a fresh one from settings if none is given)."""
+    app = FastAPI(title="FRAME service", version="0.1.0",
+                  description="Task-specified active metrological inspection.")
+    app.state.container = container or bootstrap()
+    problems.install(app)
+    app.include_router(specifications.router)
+    app.include_router(work_orders.router)
+    app.include_router(episodes.router)
+
+    @app.get("/healthz", tags=["operations"])
+    def healthz() -> dict[str, str]:
+        """Liveness: the process answers and its ledger is reachable."""
+        app.state.container.ledger.stream_version("healthz")
+        return {"status": "ok"}
+
+    return app

@@ -1,0 +1,82 @@
+"""The composition root: settings in, wired ledger, blobs, catalogue, service and cell out.
+
+The API app factory, every worker's main() and the tests call `bootstrap`; nothing connects to
+anything at import time.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import cached_property
+from pathlib import Path
+
+from pydantic_settings import BaseSettings, SettingsConfigDict
+
+from app.catalog import Catalog
+from app.ledger import FileBlobStore, Ledger
+from app.service import EpisodeService
+
+
+class Settings(BaseSettings):
+    """Service settings, from FRAME_* environment variables."""
+
+    model_config = SettingsConfigDict(env_prefix="FRAME_", extra="ignore")
+    data_dir: Path = Path(".frame")
+    database_url: str | None = None
+    blob_dir: Path | None = None
+    lease_seconds: float = 15.0
+    poll_seconds: float = 0.5
+    sim_time_scale: float = 0.0      # sim actions take this fraction of their modelled duration
+
+    @property
+    def resolved_database_url(self) -> str:
+        """The ledger URL; embedded SQLite in the data folder unless told otherwise."""
+        return self.database_url or f"sqlite:///{self.data_dir.resolve() / 'ledger.sqlite'}"
+
+    @property
+    def resolved_blob_dir(self) -> Path:
+        """Where content-addressed blobs live."""
+        return self.blob_dir or self.data_dir / "blobs"
+
+    @property
+    def world_path(self) -> Path:
+        """The simulated cell's shared physical state."""
+        return self.data_dir / "sim-world.sqlite"
+
+
+@dataclass
+class Container:
+    """Everything wired once per process."""
+
+    settings: Settings
+
+    @cached_property
+    def ledger(self) -> Ledger:
+        """The event store and command queue."""
+        self.settings.data_dir.mkdir(parents=True, exist_ok=True)
+        return Ledger(self.settings.resolved_database_url)
+
+    @cached_property
+    def blobs(self) -> FileBlobStore:
+        """Content-addressed raw data (height maps, images)."""
+        return FileBlobStore(self.settings.resolved_blob_dir)
+
+    @cached_property
+    def catalog(self) -> Catalog:
+        """Specifications by revision."""
+        return Catalog(self.ledger)
+
+    @cached_property
+    def service(self) -> EpisodeService:
+        """The episode service."""
+        return EpisodeService(self.ledger, self.blobs, self.catalog)
+
+    def close(self) -> None:
+        """Release connections."""
+        if "ledger" in self.__dict__:
+            self.ledger.dispose()
+
+
+def bootstrap(settings: Settings | None = None) -> Container:
+    """Build the container for this process."""
+    return Container(settings or Settings())

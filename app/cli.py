@@ -1,0 +1,164 @@
+"""The `frame` command line: serve, worker, demo, sim, measure, replay, ledger verify."""
+
+from __future__ import annotations
+
+from datetime import UTC, datetime
+from pathlib import Path
+from typing import Annotated, Any
+
+import typer
+import yaml
+
+from app.bootstrap import Settings, bootstrap
+
+cli = typer.Typer(add_completion=False, no_args_is_help=True,
+                  help="FRAME service: task-specified active metrological inspection.")
+ledger_cli = typer.Typer(no_args_is_help=True, help="Ledger integrity.")
+sim_cli = typer.Typer(no_args_is_help=True, help="The simulated cell.")
+cli.add_typer(ledger_cli, name="ledger")
+cli.add_typer(sim_cli, name="sim")
+
+REPO_SPECS = Path(__file__).resolve().parent.parent / "specs"
+DataDir = Annotated[Path | None, typer.Option(help="data folder (default $FRAME_DATA_DIR or "
+                                                   ".frame)")]
+DbUrl = Annotated[str | None, typer.Option(help="ledger URL (default SQLite in the data folder)")]
+
+
+def _settings(data_dir: Path | None, database_url: str | None) -> Settings:
+    overrides: dict[str, Any] = {}
+    if data_dir is not None:
+        overrides["data_dir"] = data_dir
+    if database_url is not None:
+        overrides["database_url"] = database_url
+    return Settings(**overrides)
+
+
+def _load(path: Path) -> Any:
+    try:
+        return yaml.safe_load(path.read_text(encoding="utf-8"))
+    except (OSError, yaml.YAMLError) as exc:
+        raise typer.BadParameter(f"{path}: {exc}") from None
+
+
+@cli.command()
+def serve(host: str = "127.0.0.1", port: int = 8000, data_dir: DataDir = None,
+          database_url: DbUrl = None) -> None:
+    """Run the HTTP API."""
+    import uvicorn
+
+    from app.api.app import create_app
+
+    container = bootstrap(_settings(data_dir, database_url))
+    try:
+        uvicorn.run(create_app(container), host=host, port=port, log_level="warning")
+    finally:
+        container.close()
+
+
+@cli.command()
+def worker(role: Annotated[str, typer.Option(help="robot | profiler | model")],
+           backend: str = "sim", data_dir: DataDir = None, database_url: DbUrl = None) -> None:
+    """Run one worker process of a role."""
+    from app.workers.main import ROLES, run_worker
+
+    if role not in ROLES:
+        raise typer.BadParameter(f"role must be one of {', '.join(ROLES)}", param_hint="--role")
+    run_worker(role, bootstrap(_settings(data_dir, database_url)), backend)
+
+
+@sim_cli.command("place")
+def sim_place(serial: str, specimen: Path, spec: Path, configuration: str, seed: int = 1,
+              faults: Annotated[str, typer.Option(help="SimFaults as JSON")] = "{}",
+              data_dir: DataDir = None) -> None:
+    """Put a part (a specimen of a specification) into the simulated cell."""
+    from app.sim.world import SimFaults, SimWorld, new_part
+
+    settings = _settings(data_dir, None)
+    part = new_part(serial, _load(spec), _load(specimen), configuration, seed,
+                    SimFaults.model_validate_json(faults))
+    SimWorld(settings.world_path).place(part)
+    typer.echo(f"placed {serial} ({part.specimen['id']}) in {configuration}, seed {seed}")
+
+
+@ledger_cli.command("verify")
+def ledger_verify(data_dir: DataDir = None, database_url: DbUrl = None) -> None:
+    """Re-check the hash chain, stream versions and every blob; exit 1 on any problem."""
+    c = bootstrap(_settings(data_dir, database_url))
+    try:
+        report = c.ledger.verify(c.blobs)
+    finally:
+        c.close()
+    typer.echo(f"checked {report.events_checked} events and {report.blobs_checked} blobs; "
+               f"head position {report.head_position} hash {report.head_hash}")
+    for p in report.problems:
+        typer.echo(f"PROBLEM [{p.kind}] {p.message}", err=True)
+    if report.problems:
+        raise typer.Exit(1)
+    typer.echo("ledger verified: no tampering found")
+
+
+@cli.command()
+def replay(episode_id: str, data_dir: DataDir = None, database_url: DbUrl = None) -> None:
+    """Re-derive every decision and measurement of an episode from its inputs and blobs."""
+    from app.domain.episode.replay import replay as run_replay
+
+    c = bootstrap(_settings(data_dir, database_url))
+    try:
+        ep = c.service.read(episode_id)
+        assert ep.state.order is not None
+        report = run_replay(c.service.context(ep.state.order.specification), ep.events,
+                            c.service.load_scan)
+    finally:
+        c.close()
+    typer.echo(f"episode {episode_id}: {report.events} events, {report.inputs} inputs, "
+               f"{report.decisions_checked} decisions re-derived, "
+               f"{len(report.divergences)} divergence(s); outcome {report.state.outcome}")
+    for d in report.divergences:
+        typer.echo(f"DIVERGENCE at version {d.version} ({d.input_type}): {d.message}", err=True)
+    if report.divergences:
+        raise typer.Exit(1)
+
+
+@cli.command()
+def measure(scan: Path, spec: Path, region: str,
+            requirement: Annotated[list[str] | None, typer.Option()] = None) -> None:
+    """Measure a stored scan file (frame-scan .npz) offline against a specification."""
+    from app.domain.episode.measurement import admissibility, region_geometry, tasks
+    from app.domain.metrology.measure import measure_region
+    from app.domain.metrology.scan import scan_from_bytes
+    from app.domain.spec import SpecIndex, parse_specification
+
+    index = SpecIndex(parse_specification(_load(spec)))
+    if region not in index.regions:
+        raise typer.BadParameter(f"unknown region '{region}'", param_hint="region")
+    reqs = requirement or [r.id for r in index.spec.requirements if r.region == region]
+    hm, meta = scan_from_bytes(scan.read_bytes())
+    result = measure_region(hm, region_geometry(index, region), tasks(index, reqs),
+                            admissibility(index))
+    for m in result.measurements:
+        value = "-" if m.value_mm is None else f"{m.value_mm:.4f}"
+        state = "ADMITTED" if m.admissible else "REJECTED " + ",".join(m.failures)
+        typer.echo(f"{m.requirement_id:12s} {m.characteristic:14s} {value:>10s} mm  {state}")
+
+
+@cli.command()
+def demo(data_dir: DataDir = None,
+         specimen: Annotated[str, typer.Option(help="conforming | nonconforming")] = "conforming",
+         fail_spec: Annotated[bool, typer.Option(help="use the matched FAIL spec")] = False,
+         instruction: str = "Verify the bolt pattern is ready for assembly",
+         configuration: str = "A-up.E-left", seed: int = 7, timeout: float = 300.0) -> None:
+    """Run one episode end to end: API + workers + simulated cell on a fresh SQLite ledger."""
+    from app.demo import run_demo
+
+    stamp = datetime.now(UTC).strftime("%Y%m%d-%H%M%S")
+    folder = data_dir or Path(".frame") / f"demo-{stamp}"
+    code = run_demo(folder, REPO_SPECS, specimen=specimen, fail_spec=fail_spec,
+                    instruction=instruction, configuration=configuration, seed=seed,
+                    timeout=timeout, order_id=f"demo-{stamp}", echo=typer.echo)
+    raise typer.Exit(code)
+
+
+def main() -> None:
+    """Console-script entry point."""
+    cli()
+

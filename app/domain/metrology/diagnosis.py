@@ -1,0 +1,99 @@
+"""Measurement diagnostic and targeted recovery (paper §Evidence-Coverage Steering).
+
+Steering is evidence-driven, not value-driven: only the failure codes of inadmissible records and
+the reconstruction diagnostics are read, never a measured value or a tolerance, so an admitted
+out-of-tolerance record is simply ``ADMITTED``.
+
+Targeted fixes, in precedence order (the first that applies is proposed):
+
+1. Z clipping → ``shift_z_center`` by the observed host level when the host is seen off its
+   nominal level w = 0 by more than ``HOST_LEVEL_TOLERANCE_MM``, else ``larger_z_range``;
+2. boundary contact or truncation → ``widen_patch``;
+3. missing returns (low density, low interior coverage, arc coverage, open contour) →
+   ``exposure``;
+4. a host plane without enough support → ``widen_patch``; an unstable tilt or fit → ``repeat``.
+
+Failures no acquisition change can fix from this configuration (``DRF_INVALID`` without boundary
+contact: a datum edge is not visible; ``NO_CANDIDATE``: the feature is not in this region) give
+``CHANGE_ACCESS``. ``AMBIGUOUS_ASSOCIATION`` and ``NO_FLOOR`` cannot be recovered by acquisition
+at all and give ``UNRESOLVED``, as does any needed fix once the reacquisition budget is spent.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Literal
+
+from app.domain.acquisition import DEFAULT_PATCH_GROW_MM, AcquisitionFix
+from app.domain.metrology import failures as F
+from app.domain.metrology.model import RegionMeasurement
+
+Diagnostic = Literal["ADMITTED", "REACQUIRE", "CHANGE_ACCESS", "UNRESOLVED"]
+HOST_LEVEL_TOLERANCE_MM = 0.1
+
+_MISSING_RETURNS = (F.LOW_DENSITY, F.LOW_INTERIOR_COVERAGE, F.ARC_COVERAGE, F.CONTOUR_OPEN)
+_CHANGE_ACCESS = (F.DRF_INVALID, F.NO_CANDIDATE)
+
+
+@dataclass(frozen=True)
+class Diagnosis:
+    """Diagnostic of one region scan: the kind, the proposed fix and the failures behind it."""
+
+    kind: Diagnostic
+    fix: AcquisitionFix | None
+    failures: tuple[str, ...]
+    reason: str
+
+
+def _targeted_fix(
+    failures: set[str], plane: Mapping[str, float]
+) -> tuple[AcquisitionFix, str] | None:
+    if F.Z_CLIPPED_BELOW in failures or F.Z_CLIPPED_ABOVE in failures:
+        level = plane.get("host_level_mm")
+        if level is not None and abs(level) > HOST_LEVEL_TOLERANCE_MM:
+            return (
+                AcquisitionFix("shift_z_center", z_center_shift_mm=float(level)),
+                f"Z clipping with the host observed {level:+.3f} mm off its nominal level",
+            )
+        return AcquisitionFix("larger_z_range"), "Z clipping with the host at its nominal level"
+    if F.BOUNDARY_CONTACT in failures:
+        return (
+            AcquisitionFix("widen_patch", patch_grow_mm=DEFAULT_PATCH_GROW_MM),
+            "evidence touches or is truncated by the scan patch edge",
+        )
+    missing = [code for code in _MISSING_RETURNS if code in failures]
+    if missing:
+        return AcquisitionFix("exposure"), f"missing returns ({', '.join(missing)})"
+    if F.TILT_RESIDUAL in failures and plane.get("support_ok", 0.0) < 0.5:
+        return (
+            AcquisitionFix("widen_patch", patch_grow_mm=DEFAULT_PATCH_GROW_MM),
+            "host plane lacks support",
+        )
+    if F.TILT_RESIDUAL in failures or F.FIT_RESIDUAL in failures:
+        return AcquisitionFix("repeat"), "unstable tilt or primitive fit"
+    return None
+
+
+def diagnose(result: RegionMeasurement, reacquire_budget_left: int) -> Diagnosis:
+    """Map a region's measurement records to ADMITTED / REACQUIRE / CHANGE_ACCESS / UNRESOLVED."""
+    rejected = [m for m in result.measurements if not m.admissible]
+    if not rejected:
+        return Diagnosis("ADMITTED", None, (), f"{len(result.measurements)} record(s) admitted")
+    present = {code for m in rejected for code in m.failures}
+    codes = F.ordered(present)
+    targeted = _targeted_fix(present, result.plane)
+    if targeted is not None:
+        fix, why = targeted
+        if reacquire_budget_left <= 0:
+            return Diagnosis("UNRESOLVED", None, codes, f"{why}; reacquisition budget exhausted")
+        return Diagnosis("REACQUIRE", fix, codes, why)
+    blocking = [code for code in _CHANGE_ACCESS if code in present]
+    if blocking:
+        return Diagnosis(
+            "CHANGE_ACCESS",
+            None,
+            codes,
+            f"not recoverable from this configuration ({', '.join(blocking)})",
+        )
+    return Diagnosis("UNRESOLVED", None, codes, "no acquisition change recovers this evidence")

@@ -1,0 +1,192 @@
+"""Datum reference frame construction, paper eq. 16 (3-2-1: plane A, edge B, edge C).
+
+Primary A is the fitted host plane: it supplies the normal and the in-plane chart. Secondary B
+is the face edge nominally at v = 0, found where the host surface drops off towards the table;
+its fitted direction fixes the u axis. Tertiary C is the edge nominally at u = 0; its
+intersection with B fixes the origin. Edge samples sit midway between the last non-host and the
+first host pixel of each column (B) or row (C), within ``datum_search_mm`` of the nominal edge and
+``datum_inset_mm`` away from the corners.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from app.domain.metrology import failures as F
+from app.domain.metrology.fit import LineFit, fit_line
+from app.domain.metrology.model import AdmissibilityParams, RegionGeometry
+from app.domain.metrology.reconstruction import PlaneChart
+from app.domain.metrology.scan import HeightMap
+
+
+@dataclass(frozen=True)
+class DatumFrame:
+    """Rigid in-plane frame on chart ``chart``: DRF (u, v) = rotate(x - origin) by -yaw."""
+
+    chart: PlaneChart
+    origin_s_mm: float
+    origin_t_mm: float
+    yaw_rad: float
+    valid: bool
+    failures: tuple[str, ...] = ()
+    diagnostics: Mapping[str, float] = field(default_factory=dict)
+
+    def to_drf(self, u: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Scan-frame (u, v) mm → DRF (u, v) mm (broadcast arrays), eq. 16."""
+        s, t = self.chart.to_plane(u, v)
+        ds, dt = s - self.origin_s_mm, t - self.origin_t_mm
+        c, k = np.cos(self.yaw_rad), np.sin(self.yaw_rad)
+        return c * ds + k * dt, -k * ds + c * dt
+
+    def from_drf(self, u: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """DRF (u, v) mm → scan-frame (u, v) mm (broadcast arrays)."""
+        c, k = np.cos(self.yaw_rad), np.sin(self.yaw_rad)
+        s = self.origin_s_mm + c * u - k * v
+        t = self.origin_t_mm + k * u + c * v
+        return self.chart.from_plane(s, t)
+
+    def summary(self) -> dict[str, float]:
+        """JSON-safe description: origin and yaw in the scan frame, validity and residuals."""
+        origin_u, origin_v = self.chart.from_plane(
+            np.asarray(self.origin_s_mm), np.asarray(self.origin_t_mm)
+        )
+        return {
+            "origin_u_mm": float(origin_u),
+            "origin_v_mm": float(origin_v),
+            "yaw_rad": self.yaw_rad,
+            "valid": 1.0 if self.valid else 0.0,
+            **self.diagnostics,
+        }
+
+
+def nominal_frame(chart: PlaneChart) -> DatumFrame:
+    """The commanded placement taken as the frame; used only to locate evidence when invalid."""
+    return DatumFrame(chart=chart, origin_s_mm=0.0, origin_t_mm=0.0, yaw_rad=0.0, valid=False)
+
+
+@dataclass(frozen=True, eq=False)
+class _EdgeSamples:
+    points: np.ndarray
+    truncated: bool
+
+
+def _first_host(mask: np.ndarray, axis: int) -> tuple[np.ndarray, np.ndarray]:
+    first = np.argmax(mask, axis=axis)
+    return first, mask.any(axis=axis) & (first > 0)
+
+
+def _edge_b(
+    scan: HeightMap, host: np.ndarray, region: RegionGeometry, p: AdmissibilityParams
+) -> _EdgeSamples:
+    u, v = scan.u_coords(), scan.v_coords()
+    rows = np.flatnonzero(np.abs(v) <= p.datum_search_mm)
+    cols = np.flatnonzero((u >= p.datum_inset_mm) & (u <= region.size_u_mm - p.datum_inset_mm))
+    if len(rows) < 2 or len(cols) == 0:
+        return _EdgeSamples(np.empty((0, 2)), truncated=True)
+    band = host[rows[0] : rows[-1] + 1][:, cols]
+    first, ok = _first_host(band, axis=0)
+    truncated = rows[0] == 0 and v[0] > -p.datum_search_mm and bool(band[0].mean() > 0.5)
+    edge_v = v[rows[0] + first[ok]] - 0.5 * scan.meta.pitch_v_mm
+    return _EdgeSamples(np.column_stack([u[cols[ok]], edge_v]), truncated=truncated)
+
+
+def _edge_c(
+    scan: HeightMap, host: np.ndarray, region: RegionGeometry, p: AdmissibilityParams
+) -> _EdgeSamples:
+    u, v = scan.u_coords(), scan.v_coords()
+    cols = np.flatnonzero(np.abs(u) <= p.datum_search_mm)
+    rows = np.flatnonzero((v >= p.datum_inset_mm) & (v <= region.size_v_mm - p.datum_inset_mm))
+    if len(cols) < 2 or len(rows) == 0:
+        return _EdgeSamples(np.empty((0, 2)), truncated=True)
+    band = host[rows][:, cols[0] : cols[-1] + 1]
+    first, ok = _first_host(band, axis=1)
+    truncated = cols[0] == 0 and u[0] > -p.datum_search_mm and bool(band[:, 0].mean() > 0.5)
+    edge_u = u[cols[0] + first[ok]] - 0.5 * scan.meta.pitch_u_mm
+    return _EdgeSamples(np.column_stack([edge_u, v[rows[ok]]]), truncated=truncated)
+
+
+def _fit_datum_line(
+    name: str,
+    samples: _EdgeSamples,
+    chart: PlaneChart,
+    span_mm: float,
+    pitch_mm: float,
+    p: AdmissibilityParams,
+    diagnostics: dict[str, float],
+    problems: set[str],
+) -> LineFit | None:
+    diagnostics[f"{name}_points"] = float(len(samples.points))
+    if samples.truncated:
+        problems.update({F.DRF_INVALID, F.BOUNDARY_CONTACT})
+    if len(samples.points) < max(p.min_datum_points, 2):
+        problems.add(F.DRF_INVALID)
+        return None
+    s, t = chart.to_plane(samples.points[:, 0], samples.points[:, 1])
+    line = fit_line(np.column_stack([s, t]), min_band_mm=pitch_mm)
+    along = (np.column_stack([s, t]) - line.point) @ line.direction
+    spread = float(np.ptp(along[line.inliers])) / span_mm
+    diagnostics[f"{name}_rms_mm"] = line.rms_mm
+    diagnostics[f"{name}_spread_fraction"] = spread
+    if line.rms_mm > p.max_datum_line_rms_mm or spread < p.min_datum_spread_fraction:
+        problems.add(F.DRF_INVALID)
+    if int(line.inliers.sum()) < p.min_datum_points:
+        problems.add(F.DRF_INVALID)
+    return line
+
+
+def build_drf(
+    scan: HeightMap,
+    host: np.ndarray,
+    region: RegionGeometry,
+    chart: PlaneChart,
+    params: AdmissibilityParams,
+) -> DatumFrame:
+    """Construct and validate the A|B|C frame from the ``(Nv, Nu)`` host mask (eq. 16)."""
+    diagnostics: dict[str, float] = {}
+    problems: set[str] = set()
+    pitch = min(scan.meta.pitch_u_mm, scan.meta.pitch_v_mm)
+    line_b = _fit_datum_line(
+        "b",
+        _edge_b(scan, host, region, params),
+        chart,
+        region.size_u_mm,
+        pitch,
+        params,
+        diagnostics,
+        problems,
+    )
+    line_c = _fit_datum_line(
+        "c",
+        _edge_c(scan, host, region, params),
+        chart,
+        region.size_v_mm,
+        pitch,
+        params,
+        diagnostics,
+        problems,
+    )
+    if line_b is None or line_c is None:
+        return DatumFrame(chart, 0.0, 0.0, 0.0, False, F.ordered(problems), diagnostics)
+    d_b = line_b.direction * np.sign(line_b.direction[0] or 1.0)
+    d_c = line_c.direction * np.sign(line_c.direction[1] or 1.0)
+    squareness = float(np.arcsin(min(1.0, abs(float(d_b @ d_c)))))
+    diagnostics["perpendicularity_rad"] = squareness
+    if squareness > params.max_datum_perpendicularity_rad:
+        problems.add(F.DRF_INVALID)
+    # Origin: B ∩ C, i.e. p_b + x d_b = p_c + y d_c.
+    system = np.column_stack([d_b, -d_c])
+    x, _ = np.linalg.solve(system, line_c.point - line_b.point)
+    origin = line_b.point + x * d_b
+    yaw = float(np.arctan2(d_b[1], d_b[0]))
+    return DatumFrame(
+        chart=chart,
+        origin_s_mm=float(origin[0]),
+        origin_t_mm=float(origin[1]),
+        yaw_rad=yaw,
+        valid=not problems,
+        failures=F.ordered(problems),
+        diagnostics=diagnostics,
+    )

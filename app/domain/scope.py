@@ -1,0 +1,94 @@
+"""Task scope: grounding contract and deterministic expansion (eq. 2, 8).
+
+A grounder (the embedded vocabulary matcher here, a VLM elsewhere) proposes concept identifiers;
+`validate_grounding` rejects any identifier absent from S, and `expand` follows only the
+dependencies S declares, so every leaf requirement in scope is traceable to a concept.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass
+
+from app.domain.spec import SpecIndex, Specification
+
+_TOKEN = re.compile(r"[a-z0-9]+")
+
+
+class GroundingRejected(ValueError):
+    """A grounder named identifiers that S does not declare, or named nothing."""
+
+    def __init__(self, unknown: Iterable[str], reason: str) -> None:
+        self.unknown = tuple(unknown)
+        super().__init__(reason)
+
+
+@dataclass(frozen=True)
+class Grounding:
+    """Concepts a grounder chose for an instruction, with the phrase that matched each."""
+
+    concepts: tuple[str, ...]
+    grounder: str
+    matched: Mapping[str, str]
+
+
+def _tokens(text: str) -> tuple[str, ...]:
+    out = []
+    for tok in _TOKEN.findall(text.lower()):
+        out.append(tok[:-1] if len(tok) > 3 and tok.endswith("s") else tok)
+    return tuple(out)
+
+
+def _contains(haystack: tuple[str, ...], needle: tuple[str, ...]) -> bool:
+    n = len(needle)
+    return n > 0 and any(haystack[i : i + n] == needle for i in range(len(haystack) - n + 1))
+
+
+def ground_by_vocabulary(instruction: str, spec: Specification) -> Grounding:
+    """Embedded deterministic grounder: match concept names and aliases as whole phrases."""
+    words = _tokens(instruction)
+    matched: dict[str, str] = {}
+    for concept in spec.concepts:
+        for phrase in (concept.name, concept.id.replace("_", " "), *concept.aliases):
+            if _contains(words, _tokens(phrase)):
+                matched[concept.id] = phrase
+                break
+    return Grounding(tuple(matched), "vocabulary-v1", matched)
+
+
+def validate_grounding(proposed: Iterable[object], index: SpecIndex) -> tuple[str, ...]:
+    """Schema check of a grounder output: a non-empty list of concept ids declared in S."""
+    items = list(proposed)
+    unknown = [str(c) for c in items if not isinstance(c, str) or c not in index.concepts]
+    if unknown:
+        raise GroundingRejected(unknown, f"identifiers not declared in S: {', '.join(unknown)}")
+    if not items:
+        raise GroundingRejected((), "the instruction grounded to no concept of S")
+    return tuple(dict.fromkeys(str(c) for c in items))
+
+
+def expand(index: SpecIndex, concepts: Iterable[str]) -> dict[str, str]:
+    """Expand_S: the leaf requirements reached from concepts, each with the concept that brought it.
+
+    The result is ordered by the requirement order in S, so the same concepts always produce the
+    same scope, whatever order they were proposed in.
+    """
+    via: dict[str, str] = {}
+    seen: set[str] = set()
+
+    def walk(cid: str, root: str) -> None:
+        if cid in seen:
+            return
+        seen.add(cid)
+        concept = index.concepts[cid]
+        for rid in concept.requirements:
+            via.setdefault(rid, root)
+        for inc in concept.includes:
+            walk(inc, root)
+
+    for cid in concepts:
+        seen.clear()
+        walk(cid, cid)
+    order = [r.id for r in index.spec.requirements]
+    return {rid: via[rid] for rid in order if rid in via}

@@ -1,0 +1,171 @@
+"""The structured specification S of eq. 1 as frozen pydantic models.
+
+S = (C, F, R_all, D, A, Psi) plus the part family's presentation model (stable configurations
+X_c with their region assignments M_x, reorientation skills and the LOOK library). Structural
+checks that cross-reference identifiers live in `validate.py`; this module only describes shapes.
+"""
+
+from __future__ import annotations
+
+from typing import Annotated, Literal
+
+from pydantic import BaseModel, ConfigDict, Field, StringConstraints
+
+Identifier = Annotated[str, StringConstraints(pattern=r"^[A-Za-z][A-Za-z0-9_.\-]{0,63}$")]
+Slot = Annotated[str, StringConstraints(pattern=r"^[a-z][a-z0-9_]{0,31}$")]
+PositiveMm = Annotated[float, Field(gt=0, lt=10_000)]
+
+SPEC_SCHEMA = "frame-spec/1"
+
+
+class _Frozen(BaseModel):
+    model_config = ConfigDict(frozen=True, extra="forbid")
+
+
+class Concept(_Frozen):
+    """A task concept: a feature, group, functional role or region, with its declared expansion."""
+
+    id: Identifier
+    kind: Literal["feature", "group", "function", "region"]
+    name: str = Field(min_length=1, max_length=200)
+    aliases: tuple[str, ...] = ()
+    requirements: tuple[Identifier, ...] = ()
+    includes: tuple[Identifier, ...] = ()
+
+
+class Signature(_Frozen):
+    """Appearance signature of a region: what a camera can tell it by (type, count, layout)."""
+
+    features: dict[str, int] = Field(default_factory=dict)
+    layout: str = "none"
+
+
+class Region(_Frozen):
+    """A surface region f in F, with its extent in the region frame (u, v) in mm."""
+
+    id: Identifier
+    description: str = Field(min_length=1, max_length=500)
+    size_u_mm: PositiveMm
+    size_v_mm: PositiveMm
+    height_mm: PositiveMm
+    signature: Signature = Signature()
+
+
+class Feature(_Frozen):
+    """A designed feature on a region; `center_*` are basic (nominal) locations in the region frame."""
+
+    id: Identifier
+    type: Literal["hole"]
+    region: Identifier
+    center_u_mm: float
+    center_v_mm: float
+    diameter_mm: PositiveMm
+    depth_mm: PositiveMm | None = None
+
+
+class Datum(_Frozen):
+    """A datum in D: the primary plane of a region or one of its two reference edges."""
+
+    id: Identifier
+    primitive: Literal["plane", "edge"]
+    region: Identifier
+    edge: Literal["v_min", "u_min"] | None = None
+
+
+Characteristic = Literal["diameter", "depth", "true_position", "flatness"]
+
+
+class Requirement(_Frozen):
+    """A leaf requirement r in R_all: bilateral (nominal ± tolerance, eq. 20) or upper limit (eq. 21)."""
+
+    id: Identifier
+    characteristic: Characteristic
+    region: Identifier
+    feature: Identifier | None = None
+    nominal_mm: float | None = None
+    tolerance_mm: Annotated[float, Field(gt=0, lt=1000)] | None = None
+    upper_limit_mm: Annotated[float, Field(gt=0, lt=1000)] | None = None
+    datums: tuple[Identifier, ...] = ()
+    description: str = ""
+
+
+class AdmissibilityDefaults(_Frozen):
+    """Admissibility parameters A that a specification may tighten (defaults are the service's)."""
+
+    min_valid_density: float = Field(default=0.90, gt=0, le=1)
+    max_plane_rms_mm: float = Field(default=0.005, gt=0)
+    association_radius_mm: float = Field(default=1.0, gt=0)
+    max_circle_rms_mm: float = Field(default=0.010, gt=0)
+    min_arc_coverage: float = Field(default=0.85, gt=0, le=1)
+    z_margin_mm: float = Field(default=0.5, ge=0)
+    patch_margin_mm: float = Field(default=2.0, ge=0)
+
+
+class VerdictRule(_Frozen):
+    """Psi: PASS iff every requirement in scope conforms (the only rule the paper evaluates)."""
+
+    type: Literal["all_conform"] = "all_conform"
+
+
+class Configuration(_Frozen):
+    """A support-stable configuration x in X_c: physical slot -> specification region (M_x)."""
+
+    id: Identifier
+    assignment: dict[Slot, Identifier]
+
+
+class Skill(_Frozen):
+    """A reorientation skill as a permutation of physical slots (the region at key moves to value)."""
+
+    id: Identifier
+    prompt: str = Field(min_length=1, max_length=300)
+    moves: dict[Slot, Slot]
+
+
+class LookView(_Frozen):
+    """A pre-calibrated LOOK skill v_i: the physical slots it observes and its reliability weight w_i."""
+
+    id: Identifier
+    target_slots: tuple[Slot, ...] = Field(min_length=1)
+    weight: float = Field(default=1.0, gt=0, le=10)
+
+
+class CorrespondenceGate(_Frozen):
+    """Thresholds of the correspondence gate (eq. 13) and the upper-region anchor check."""
+
+    min_score: float = Field(default=0.70, ge=0, le=1)
+    min_margin: float = Field(default=0.10, ge=0, le=1)
+    anchor_slot: Slot = "up"
+    anchor_strength: float = Field(default=0.85, ge=0, le=1)
+
+
+class Presentation(_Frozen):
+    """The part family's presentation model: slots, configurations, skills and LOOK library."""
+
+    slots: tuple[Slot, ...] = Field(min_length=1)
+    scan_slots: tuple[Slot, ...] = Field(min_length=1)
+    configurations: tuple[Configuration, ...] = Field(min_length=1)
+    equivalent: tuple[tuple[Identifier, ...], ...] = ()
+    skills: tuple[Skill, ...] = ()
+    looks: tuple[LookView, ...] = Field(min_length=1)
+    gate: CorrespondenceGate = CorrespondenceGate()
+
+
+class Specification(_Frozen):
+    """A whole specification document, as uploaded by a quality engineer."""
+
+    schema_: Literal["frame-spec/1"] = Field(alias="schema")
+    id: Identifier
+    title: str = Field(min_length=1, max_length=200)
+    family: Literal["cube", "cylinder", "bracket", "stepped_block"]
+    units: Literal["mm"] = "mm"
+    concepts: tuple[Concept, ...] = Field(min_length=1)
+    regions: tuple[Region, ...] = Field(min_length=1)
+    features: tuple[Feature, ...] = ()
+    datums: tuple[Datum, ...] = ()
+    requirements: tuple[Requirement, ...] = Field(min_length=1)
+    admissibility: AdmissibilityDefaults = AdmissibilityDefaults()
+    verdict_rule: VerdictRule = VerdictRule()
+    presentation: Presentation
+
+    model_config = ConfigDict(frozen=True, extra="forbid", populate_by_name=True)

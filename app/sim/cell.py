@@ -1,0 +1,183 @@
+"""Behaviour of the simulated cell: wrist camera, region-matching VLM, VLA and profiler.
+
+Each method is a device or model as a worker would drive it; randomness comes only from
+`world.draw(part seed, purpose, command id)`, so a re-delivered command reproduces its draw.
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from app.domain.acquisition import AcquisitionPlan
+from app.domain.metrology.scan import HeightMap
+from app.domain.spec import SpecIndex, parse_specification
+from app.sim.profiler import Placement, ProfilerModel, simulate_scan
+from app.sim.specimen import face_as_built, parse_specimen
+from app.sim.world import PartState, SimWorld, draw, random_placement
+
+LOOK_SECONDS, MATCH_SECONDS, REORIENT_SECONDS, SORT_SECONDS = 2.0, 0.8, 12.0, 8.0
+
+
+def pace(time_scale: float, seconds: float) -> None:
+    """Let a modelled action take `time_scale` of its duration in wall time (0: instant)."""
+    if time_scale > 0:
+        time.sleep(seconds * time_scale)
+
+
+def _similarity(true_sig: dict[str, Any], sig: dict[str, Any]) -> float:
+    """How alike two appearance signatures look to the simulated VLM."""
+    if true_sig == sig:
+        return 0.93
+    if true_sig.get("features") == sig.get("features"):
+        return 0.45
+    if set(true_sig.get("features", {})) == set(sig.get("features", {})):
+        return 0.25
+    return 0.08
+
+
+@dataclass(frozen=True)
+class Observation:
+    """What one simulated LOOK returns: the image bytes and where its draws came from."""
+
+    image: bytes
+    provenance: dict[str, Any]
+
+
+class SimCell:
+    """The simulated inspection cell over a shared SimWorld."""
+
+    def __init__(self, world: SimWorld, profiler: ProfilerModel | None = None) -> None:
+        self.world = world
+        self.profiler = profiler or ProfilerModel()
+        self._index: dict[str, SpecIndex] = {}
+
+    def index(self, part: PartState) -> SpecIndex:
+        """The specification index of a part (cached per serial)."""
+        ix = self._index.get(part.serial)
+        if ix is None:
+            ix = SpecIndex(parse_specification(part.specification))
+            self._index[part.serial] = ix
+        return ix
+
+    def _provenance(self, part: PartState, command_id: str) -> dict[str, Any]:
+        return {"sim_seed": part.seed, "draw": command_id, "specimen": part.specimen["id"]}
+
+    def look(self, serial: str, view: str, slots: list[str], rnd: int,
+             command_id: str) -> Observation:
+        """Wrist-camera image of the given slots (a JSON rendering of what is visible)."""
+        part = self.world.get(serial)
+        ix = self.index(part)
+        visible = []
+        if part.location == "stage":
+            assignment = ix.configurations[part.configuration].assignment
+            for slot in slots:
+                region = assignment[slot]
+                visible.append({"slot": slot, "region": region,
+                                "signature": ix.regions[region].signature.model_dump()})
+        blurred = rnd <= part.faults.ambiguous_look_rounds and "up" not in slots
+        image = {"camera": "sim-wrist", "view": view, "part_present": part.location == "stage",
+                 "quality": "blurred" if blurred else "sharp", "visible": visible}
+        data = json.dumps(image, sort_keys=True).encode()
+        return Observation(data, self._provenance(part, command_id))
+
+    def match(self, serial: str, image: bytes, regions: list[dict[str, Any]],
+              command_id: str) -> dict[str, Any]:
+        """Per-region scores m_i(f) (eq. 12) from the simulated VLM, with its noise model."""
+        part = self.world.update(serial, lambda p: p.model_copy(update={"matches": p.matches + 1}))
+        f = part.faults
+        if part.matches <= f.invalid_match_outputs:
+            return {"face_Z9": 0.9, "not-a-region": 0.8}
+        seen = json.loads(image)
+        rng = draw(part.seed, "vlm", command_id)
+        scores: dict[str, Any] = {}
+        for reg in regions:
+            if not seen["visible"]:
+                base = 0.05
+            elif seen["quality"] == "blurred":
+                base = 0.5
+            else:
+                base = max(_similarity(v["signature"], reg["signature"]) for v in seen["visible"])
+            scores[reg["id"]] = float(np.clip(base + rng.normal(0.0, f.vlm_noise), 0.0, 1.0))
+        if seen["visible"] and rng.random() < f.vlm_confusion_rate:
+            ids = sorted(scores)
+            a, b = rng.choice(len(ids), size=2, replace=False)
+            scores[ids[a]], scores[ids[b]] = scores[ids[b]], scores[ids[a]]
+        return scores
+
+    def reorient(self, serial: str, skill: str, command_id: str) -> tuple[str, dict[str, Any]]:
+        """Run the VLA skill; returns what the policy reports and the (hidden) outcome."""
+        def act(p: PartState) -> PartState:
+            if command_id in p.applied:
+                return p
+            ix = self.index(p)
+            f = p.faults
+            rng = draw(p.seed, "vla", command_id)
+            if p.reorients < len(f.reorient_outcomes):
+                outcome = f.reorient_outcomes[p.reorients]
+            else:
+                u = rng.random()
+                outcome = ("drop" if u < f.vla_drop_rate else
+                           "noop" if u < f.vla_drop_rate + f.vla_noop_rate else
+                           "wrong_flip" if u < f.vla_drop_rate + f.vla_noop_rate
+                           + f.vla_wrong_flip_rate else "success")
+            config, location = p.configuration, p.location
+            if outcome == "success":
+                config = ix.apply_skill(config, skill) or config
+            elif outcome == "wrong_flip":
+                others = [s for s in ix.skills if s != skill and ix.apply_skill(config, s)]
+                if others:
+                    config = ix.apply_skill(config, others[int(rng.integers(len(others)))]) \
+                        or config
+            elif outcome == "drop":
+                location = "floor"
+            placement = random_placement(p.seed, f, "reorient", command_id)
+            return p.model_copy(update={
+                "configuration": config, "location": location, "placement": placement,
+                "reorients": p.reorients + 1, "applied": {**p.applied, command_id: outcome}})
+
+        part = self.world.update(serial, act)
+        outcome = part.applied[command_id]
+        reported = "failed" if outcome == "drop" else "succeeded"
+        return reported, {**self._provenance(part, command_id), "sim_outcome": outcome}
+
+    def sort(self, serial: str, bin_name: str, command_id: str) -> dict[str, Any]:
+        """Pick the part and place it in a bin (verifying first where it already is)."""
+        def act(p: PartState) -> PartState:
+            if p.location == bin_name:
+                return p
+            return p.model_copy(update={"location": bin_name,
+                                        "applied": {**p.applied, command_id: "sorted"}})
+
+        part = self.world.update(serial, act)
+        return self._provenance(part, command_id)
+
+    def scan(self, serial: str, plan: AcquisitionPlan, command_id: str
+             ) -> tuple[HeightMap, dict[str, Any], float]:
+        """Sweep the profiler over the face in the scan slot; returns map, provenance, seconds."""
+        part = self.world.update(serial, lambda p: p.model_copy(update={"scans": p.scans + 1}))
+        ix = self.index(part)
+        specimen = parse_specimen(part.specimen, ix)
+        up = ix.spec.presentation.scan_slots[0]
+        region = ix.configurations[part.configuration].assignment[up]
+        face = face_as_built(ix, specimen, region)
+        f = part.faults
+        shrink = f.patch_shrink_mm if part.scans <= f.patch_shrink_scans else 0.0
+        model = ProfilerModel(
+            points_per_profile=self.profiler.points_per_profile,
+            pitch_u_mm=self.profiler.pitch_u_mm, z_noise_mm=self.profiler.z_noise_mm,
+            missing_rate=f.missing_rate,
+            triangulation_angle_rad=self.profiler.triangulation_angle_rad,
+            sweep_jitter=self.profiler.sweep_jitter)
+        placement = Placement(**part.placement)
+        rng = draw(part.seed, "scan", command_id)
+        hm = simulate_scan(face, placement, plan, model, rng, patch_shrink_mm=shrink)
+        length = plan.patch_v_mm[1] - plan.patch_v_mm[0] + 2 * plan.lead_mm
+        seconds = 3.0 + length / plan.v_s_mm_s
+        prov = {**self._provenance(part, command_id), "sim_physical_region": region,
+                "sim_placement": part.placement, "sim_patch_shrink_mm": shrink}
+        return hm, prov, seconds

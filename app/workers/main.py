@@ -1,0 +1,53 @@
+"""`frame worker --role ...`: build one role's worker from the composition root and run it."""
+
+from __future__ import annotations
+
+import logging
+import os
+import socket
+
+from app.bootstrap import Container
+from app.sim.cell import SimCell
+from app.sim.world import SimWorld
+from app.workers.model import EmbeddedModels
+from app.workers.profiler import SimProfiler
+from app.workers.robot import SimRobot
+from app.workers.runner import Handler, Worker
+
+ROLES = ("robot", "profiler", "model")
+
+
+def handlers_for(role: str, container: Container, backend: str = "sim") -> dict[str, Handler]:
+    """The handlers of a role on a backend (only the simulated cell is wired so far)."""
+    if backend != "sim":
+        raise ValueError(f"backend '{backend}' is not available; use 'sim'")
+    cell = SimCell(SimWorld(container.settings.world_path))
+    scale = container.settings.sim_time_scale
+    if role == "robot":
+        return SimRobot(cell, container.blobs, scale).handlers()
+    if role == "profiler":
+        return SimProfiler(cell, container.blobs, scale).handlers()
+    if role == "model":
+        return EmbeddedModels(cell, container.blobs, container.catalog).handlers()
+    raise ValueError(f"unknown role '{role}'; expected one of {', '.join(ROLES)}")
+
+
+def build_worker(role: str, container: Container, backend: str = "sim",
+                 worker_id: str | None = None) -> Worker:
+    """A ready-to-run worker for one role."""
+    wid = worker_id or f"{role}@{socket.gethostname()}:{os.getpid()}"
+    return Worker(role, wid, container.ledger, container.service,
+                  handlers_for(role, container, backend),
+                  lease_seconds=container.settings.lease_seconds,
+                  poll_seconds=container.settings.poll_seconds)
+
+
+def run_worker(role: str, container: Container, backend: str = "sim") -> None:
+    """Run a worker in this process until SIGTERM/SIGINT."""
+    logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s %(message)s")
+    worker = build_worker(role, container, backend)
+    worker.install_signal_handlers()
+    try:
+        worker.run()
+    finally:
+        container.close()
