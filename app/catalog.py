@@ -6,7 +6,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
-from app.domain.spec import SpecIndex, Specification, parse_specification, revision
+from app.domain.spec import Specification, SpecIndex, parse_specification, revision
 from app.ledger import Ledger, NewEvent
 
 SPEC_STREAM_PREFIX = "spec-"

@@ -17,7 +17,7 @@ def _signature_key(index: SpecIndex, region_id: str) -> tuple[object, ...]:
 
 
 def predicted_signature(index: SpecIndex, config_id: str, views: tuple[str, ...]) -> tuple:
-    """Sigma_V(x; S): the joint appearance predicted when configuration x is seen through views V."""
+    """Sigma_V(x; S): the joint appearance predicted for configuration x seen through views V."""
     assignment = index.configurations[config_id].assignment
     return tuple(
         tuple(_signature_key(index, assignment[slot]) for slot in index.looks[v].target_slots)

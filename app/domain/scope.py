@@ -11,7 +11,7 @@ import re
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 
-from app.domain.spec import SpecIndex, Specification
+from app.domain.spec import Specification, SpecIndex
 
 _TOKEN = re.compile(r"[a-z0-9]+")
 

@@ -267,7 +267,10 @@ class Ledger:
     # --- commands -------------------------------------------------------------------------
 
     def claim(self, role: str, worker_id: str, lease_seconds: float) -> ClaimedCommand | None:
-        """Lease the oldest pending (or lease-expired) command of `role`; None if there is none."""
+        """Lease the oldest pending or lease-expired command of `role`; None if there is none.
+
+        Keep the lease with `LeaseKeeper`, which heartbeats every third of `lease_seconds`.
+        """
         queue.check_role(role)
         if lease_seconds <= 0:
             raise ValueError("lease_seconds must be positive")

@@ -58,7 +58,11 @@ class NotifyWaiter:
         """Return on a notification for `role`, when `has_work()` is true, or after `timeout_s`."""
         channel = channel_for(role)
         deadline = time.monotonic() + timeout_s
-        with self._lock:
+        if not self._lock.acquire(blocking=False):
+            # Another thread of this process is listening; polling keeps this one's timeout.
+            PollingWaiter(self.poll_seconds / 4).wait(role, timeout_s, has_work)
+            return
+        try:
             # Listen before the first check: work enqueued after the check then wakes us.
             self._listen(channel)
             while not has_work():
@@ -67,6 +71,8 @@ class NotifyWaiter:
                     return
                 if self._notified(channel, min(remaining, self.poll_seconds)):
                     return
+        finally:
+            self._lock.release()
 
     def _notified(self, channel: str, seconds: float) -> bool:
         conn = self._conn

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from app.domain.episode import events as ev
 from app.ledger import BlobStore, ClaimedCommand
-from app.sim.cell import pace, LOOK_SECONDS, REORIENT_SECONDS, SORT_SECONDS, SimCell
+from app.sim.cell import LOOK_SECONDS, REORIENT_SECONDS, SORT_SECONDS, SimCell, pace
 from app.workers.runner import Handler
 
 

@@ -99,8 +99,13 @@ def test_a_tailing_reader_sees_every_event_once_in_order_while_8_processes_appen
             expected = seen[-1].position + 1 if seen else 1
             assert event.position == expected, f"reader skipped to {event.position} from {expected}"
             seen.append(event)
-        if batch and any(p.is_alive() for p in writers):
+        writing = any(p.is_alive() for p in writers)
+        if batch and writing:
             reads_while_writing += 1
+        if not batch:
+            if not writing and not ledger.read_all(seen[-1].position if seen else 0):
+                break  # every writer has exited and nothing more is coming
+            time.sleep(0.001)  # leave the CPU to the writers
     finish(writers)
 
     assert [e.position for e in seen] == list(range(1, WRITERS * EVENTS_PER_WRITER + 1))

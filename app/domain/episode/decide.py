@@ -34,7 +34,7 @@ from app.domain.metrology.diagnosis import diagnose
 from app.domain.metrology.measure import measure_region
 from app.domain.metrology.scan import HeightMap
 from app.domain.scope import GroundingRejected, expand, validate_grounding
-from app.domain.spec import SpecIndex, Specification
+from app.domain.spec import Specification, SpecIndex
 
 SORT_BIN = {"PASS": "pass", "NO-PASS": "no_pass", "UNRESOLVED": "review"}
 

@@ -11,6 +11,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from app.domain.metrology import failures as F
+from app.domain.metrology.fit import PlaneCoefficients
 from app.domain.metrology.model import AdmissibilityParams, RegionGeometry
 from app.domain.metrology.operators import DepthResult, OpeningFit
 from app.domain.metrology.reconstruction import HostPlane
@@ -24,7 +25,7 @@ class ScanGates:
     """Return-code statistics over the nominal host footprint and the failures they imply."""
 
     n_footprint: int
-    valid_fraction: float
+    return_fraction: float
     below_fraction: float
     above_fraction: float
     host_level_mm: float | None
@@ -54,27 +55,53 @@ def host_footprint(scan: HeightMap, region: RegionGeometry, margin_mm: float) ->
     return mask
 
 
-def scan_gates(scan: HeightMap, region: RegionGeometry, params: AdmissibilityParams) -> ScanGates:
-    """Density and Z-clipping gates over the host footprint, and the observed host level."""
+def _host_may_be_below(
+    scan: HeightMap, region: RegionGeometry, plane: PlaneCoefficients | None, band_mm: float
+) -> bool:
+    """Whether any of the host can lie under the window: unseen, or its plane dips that low.
+
+    BELOW_RANGE inside the nominal footprint is also what the table looks like when the part is
+    misplaced; only a host plane reaching the window's lower edge makes it host clipping.
+    """
+    if plane is None:
+        return True
+    corners_u = np.array([0.0, region.size_u_mm, region.size_u_mm, 0.0])
+    corners_v = np.array([0.0, 0.0, region.size_v_mm, region.size_v_mm])
+    lowest = float(plane.evaluate(corners_u, corners_v).min())
+    return lowest - band_mm <= scan.meta.z_low_mm
+
+
+def scan_gates(
+    scan: HeightMap,
+    region: RegionGeometry,
+    plane: PlaneCoefficients | None,
+    params: AdmissibilityParams,
+) -> ScanGates:
+    """Density and Z-clipping gates over the host footprint, and the observed host level.
+
+    Density counts missing returns only (NO_RETURN); out-of-range codes are clipping evidence.
+    """
     footprint = host_footprint(scan, region, params.placement_margin_mm)
     codes = scan.code[footprint]
     n = int(codes.size)
     if n == 0:
         return ScanGates(0, 0.0, 0.0, 0.0, None, (F.LOW_DENSITY,))
     valid = codes == ReturnCode.VALID
-    valid_fraction = float(valid.mean())
     below = float(np.mean(codes == ReturnCode.BELOW_RANGE))
     above = float(np.mean(codes == ReturnCode.ABOVE_RANGE))
+    returned = 1.0 - float(np.mean(codes == ReturnCode.NO_RETURN))
     heights = scan.height[footprint][valid]
     level = float(np.median(heights)) if len(heights) >= _MIN_LEVEL_SAMPLES else None
     failures = set()
-    if below > params.max_clipped_fraction:
+    if below > params.max_clipped_fraction and _host_may_be_below(
+        scan, region, plane, params.host_band_mm
+    ):
         failures.add(F.Z_CLIPPED_BELOW)
     if above > params.max_clipped_fraction:
         failures.add(F.Z_CLIPPED_ABOVE)
-    if valid_fraction < params.min_valid_density:
+    if returned < params.min_valid_density:
         failures.add(F.LOW_DENSITY)
-    return ScanGates(n, valid_fraction, below, above, level, F.ordered(failures))
+    return ScanGates(n, returned, below, above, level, F.ordered(failures))
 
 
 def plane_support_ok(plane: HostPlane, params: AdmissibilityParams) -> bool:

@@ -9,9 +9,10 @@ Targeted fixes, in precedence order (the first that applies is proposed):
 1. Z clipping → ``shift_z_center`` by the observed host level when the host is seen off its
    nominal level w = 0 by more than ``HOST_LEVEL_TOLERANCE_MM``, else ``larger_z_range``;
 2. boundary contact or truncation → ``widen_patch``;
-3. missing returns (low density, low interior coverage, arc coverage, open contour) →
-   ``exposure``;
-4. a host plane without enough support → ``widen_patch``; an unstable tilt or fit → ``repeat``.
+3. missing returns (low density, low interior coverage) → ``exposure``;
+4. a host plane without enough support → ``widen_patch``; an unstable tilt or fit → ``repeat``;
+5. an opening contour partly unobserved without a fit problem (arc coverage, open contour) →
+   ``exposure`` (the rim lost returns).
 
 Failures no acquisition change can fix from this configuration (``DRF_INVALID`` without boundary
 contact: a datum edge is not visible; ``NO_CANDIDATE``: the feature is not in this region) give
@@ -32,7 +33,8 @@ from app.domain.metrology.model import RegionMeasurement
 Diagnostic = Literal["ADMITTED", "REACQUIRE", "CHANGE_ACCESS", "UNRESOLVED"]
 HOST_LEVEL_TOLERANCE_MM = 0.1
 
-_MISSING_RETURNS = (F.LOW_DENSITY, F.LOW_INTERIOR_COVERAGE, F.ARC_COVERAGE, F.CONTOUR_OPEN)
+_MISSING_RETURNS = (F.LOW_DENSITY, F.LOW_INTERIOR_COVERAGE)
+_PARTIAL_CONTOUR = (F.ARC_COVERAGE, F.CONTOUR_OPEN)
 _CHANGE_ACCESS = (F.DRF_INVALID, F.NO_CANDIDATE)
 
 
@@ -56,7 +58,8 @@ def _targeted_fix(
                 AcquisitionFix("shift_z_center", z_center_shift_mm=float(level)),
                 f"Z clipping with the host observed {level:+.3f} mm off its nominal level",
             )
-        return AcquisitionFix("larger_z_range"), "Z clipping with the host at its nominal level"
+        seen = "not observed" if level is None else f"at its nominal level ({level:+.3f} mm)"
+        return AcquisitionFix("larger_z_range"), f"Z clipping with the host {seen}"
     if F.BOUNDARY_CONTACT in failures:
         return (
             AcquisitionFix("widen_patch", patch_grow_mm=DEFAULT_PATCH_GROW_MM),
@@ -72,6 +75,9 @@ def _targeted_fix(
         )
     if F.TILT_RESIDUAL in failures or F.FIT_RESIDUAL in failures:
         return AcquisitionFix("repeat"), "unstable tilt or primitive fit"
+    partial = [code for code in _PARTIAL_CONTOUR if code in failures]
+    if partial:
+        return AcquisitionFix("exposure"), f"contour partly unobserved ({', '.join(partial)})"
     return None
 
 

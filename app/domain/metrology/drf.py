@@ -6,6 +6,12 @@ its fitted direction fixes the u axis. Tertiary C is the edge nominally at u = 0
 intersection with B fixes the origin. Edge samples sit midway between the last non-host and the
 first host pixel of each column (B) or row (C), within ``datum_search_mm`` of the nominal edge and
 ``datum_inset_mm`` away from the corners.
+
+Accuracy limit: the drop to the table is binary in the height map, so every edge sample is
+quantised to ±pitch/2. When the part's yaw makes an edge cross several pixel rows the line fit
+averages this away; a grid-aligned edge (|yaw| below ~pitch / edge length) is known only to
+±pitch/2 in offset and ±pitch/length in angle, which bounds true-position accuracy (about
+±20 µm at 25 µm pitch). ``b_levels`` / ``c_levels`` report the distinct pixel rows / columns.
 """
 
 from __future__ import annotations
@@ -20,6 +26,8 @@ from app.domain.metrology.fit import LineFit, fit_line
 from app.domain.metrology.model import AdmissibilityParams, RegionGeometry
 from app.domain.metrology.reconstruction import PlaneChart
 from app.domain.metrology.scan import HeightMap
+
+_QUANTISATION_BAND = 0.6
 
 
 @dataclass(frozen=True)
@@ -71,6 +79,7 @@ def nominal_frame(chart: PlaneChart) -> DatumFrame:
 class _EdgeSamples:
     points: np.ndarray
     truncated: bool
+    levels: int = 0
 
 
 def _first_host(mask: np.ndarray, axis: int) -> tuple[np.ndarray, np.ndarray]:
@@ -90,7 +99,8 @@ def _edge_b(
     first, ok = _first_host(band, axis=0)
     truncated = rows[0] == 0 and v[0] > -p.datum_search_mm and bool(band[0].mean() > 0.5)
     edge_v = v[rows[0] + first[ok]] - 0.5 * scan.meta.pitch_v_mm
-    return _EdgeSamples(np.column_stack([u[cols[ok]], edge_v]), truncated=truncated)
+    levels = len(np.unique(first[ok]))
+    return _EdgeSamples(np.column_stack([u[cols[ok]], edge_v]), truncated, levels)
 
 
 def _edge_c(
@@ -105,7 +115,8 @@ def _edge_c(
     first, ok = _first_host(band, axis=1)
     truncated = cols[0] == 0 and u[0] > -p.datum_search_mm and bool(band[:, 0].mean() > 0.5)
     edge_u = u[cols[0] + first[ok]] - 0.5 * scan.meta.pitch_u_mm
-    return _EdgeSamples(np.column_stack([edge_u, v[rows[ok]]]), truncated=truncated)
+    levels = len(np.unique(first[ok]))
+    return _EdgeSamples(np.column_stack([edge_u, v[rows[ok]]]), truncated, levels)
 
 
 def _fit_datum_line(
@@ -119,13 +130,17 @@ def _fit_datum_line(
     problems: set[str],
 ) -> LineFit | None:
     diagnostics[f"{name}_points"] = float(len(samples.points))
+    # Few distinct pixel rows along an edge (near-zero yaw) leave its offset and angle known only
+    # to the sampling quantum: the dominant true-position uncertainty.
+    diagnostics[f"{name}_levels"] = float(samples.levels)
     if samples.truncated:
         problems.update({F.DRF_INVALID, F.BOUNDARY_CONTACT})
     if len(samples.points) < max(p.min_datum_points, 2):
         problems.add(F.DRF_INVALID)
         return None
     s, t = chart.to_plane(samples.points[:, 0], samples.points[:, 1])
-    line = fit_line(np.column_stack([s, t]), min_band_mm=pitch_mm)
+    # Binary edge samples are quantised to ±pitch/2 about the true edge (eq. 16 inputs).
+    line = fit_line(np.column_stack([s, t]), band_mm=_QUANTISATION_BAND * pitch_mm)
     along = (np.column_stack([s, t]) - line.point) @ line.direction
     spread = float(np.ptp(along[line.inliers])) / span_mm
     diagnostics[f"{name}_rms_mm"] = line.rms_mm

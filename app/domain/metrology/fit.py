@@ -81,8 +81,9 @@ def fit_circle(
     """Robust geometric circle fit of ``points`` ((N, 2) mm), paper eq. 18.
 
     Minimises ``sum rho(eta_i)`` with ``eta_i = |p_i - c| - r`` and the soft-L1 loss ``rho``
-    whose knee is ``loss_scale_mm``, starting from the algebraic (Kasa) solution. Points with
-    ``|eta_i| <= inlier_mm`` are inliers; ``rms_mm`` is their rms residual.
+    whose knee is ``loss_scale_mm``, starting from the algebraic (Kasa) solution, then refits by
+    least squares on the points with ``|eta_i| <= inlier_mm`` (the inliers); ``rms_mm`` is
+    their rms residual.
     """
     points = _check_points(points, 3, "fit_circle")
     mean = points.mean(axis=0)
@@ -102,28 +103,43 @@ def fit_circle(
     if r0_squared <= 0.0:
         raise ValueError("fit_circle: algebraic initialisation failed")
 
-    def residual(params: np.ndarray) -> np.ndarray:
-        return np.hypot(x[:, 0] - params[0], x[:, 1] - params[1]) - params[2]
+    def solve(start: np.ndarray, keep: np.ndarray, loss: str) -> np.ndarray:
+        xs = x[keep]
 
-    def jacobian(params: np.ndarray) -> np.ndarray:
-        dx, dy = x[:, 0] - params[0], x[:, 1] - params[1]
-        dist = np.maximum(np.hypot(dx, dy), 1e-12)
-        return np.column_stack([-dx / dist, -dy / dist, -np.ones(len(x))])
+        def residual(params: np.ndarray) -> np.ndarray:
+            return np.hypot(xs[:, 0] - params[0], xs[:, 1] - params[1]) - params[2]
 
-    result = least_squares(
-        residual,
-        np.array([cx, cy, np.sqrt(r0_squared)]),
-        jac=jacobian,
-        loss="soft_l1",
-        f_scale=loss_scale_mm / scale,
-        method="trf",
-        x_scale="jac",
-    )
-    if not result.success:
-        raise ValueError(f"fit_circle: solver failed ({result.message})")
-    center = mean + scale * result.x[:2]
-    radius = abs(float(result.x[2])) * scale
-    eta = np.hypot(points[:, 0] - center[0], points[:, 1] - center[1]) - radius
+        def jacobian(params: np.ndarray) -> np.ndarray:
+            dx, dy = xs[:, 0] - params[0], xs[:, 1] - params[1]
+            dist = np.maximum(np.hypot(dx, dy), 1e-12)
+            return np.column_stack([-dx / dist, -dy / dist, -np.ones(len(xs))])
+
+        result = least_squares(
+            residual,
+            start,
+            jac=jacobian,
+            loss=loss,
+            f_scale=loss_scale_mm / scale,
+            method="trf",
+            x_scale="jac",
+        )
+        if not result.success:
+            raise ValueError(f"fit_circle: solver failed ({result.message})")
+        return np.asarray(result.x)
+
+    def radial(params: np.ndarray) -> np.ndarray:
+        center = mean + scale * params[:2]
+        return np.hypot(points[:, 0] - center[0], points[:, 1] - center[1]) - abs(params[2]) * scale
+
+    params = solve(np.array([cx, cy, np.sqrt(r0_squared)]), np.ones(len(x), dtype=bool), "soft_l1")
+    inliers = np.abs(radial(params)) <= inlier_mm
+    # Soft-L1 still feels far outliers; a plain least-squares refit on the radial inliers removes
+    # their pull (the robust fit only has to find who the inliers are).
+    if 3 <= inliers.sum() < len(points):
+        params = solve(params, inliers, "linear")
+    center = mean + scale * params[:2]
+    radius = abs(float(params[2])) * scale
+    eta = radial(params)
     inliers = np.abs(eta) <= inlier_mm
     rms = float(np.sqrt(np.mean(eta[inliers] ** 2))) if inliers.any() else float("inf")
     return CircleFit(
@@ -137,17 +153,18 @@ def fit_circle(
     )
 
 
-def fit_line(points: np.ndarray, *, min_band_mm: float, rounds: int = 3) -> LineFit:
+def fit_line(points: np.ndarray, *, band_mm: float, rounds: int = 3) -> LineFit:
     """Robust total-least-squares line through ``points`` ((N, 2) mm).
 
-    Each round refits on points within ``max(3 * 1.4826 * MAD, min_band_mm)`` of the previous
-    line, so sporadic dropouts next to an edge do not pull it.
+    The first rounds refit on points within ``3 * 1.4826 * MAD`` of the previous line; the
+    last keeps only points within ``band_mm`` (the expected error band, e.g. the sampling
+    quantisation of an edge), so sporadic dropouts next to an edge do not pull or inflate it.
     """
     points = _check_points(points, 2, "fit_line")
     inliers = np.ones(len(points), dtype=bool)
     point = direction = np.zeros(2)
     residuals = np.zeros(len(points))
-    for _ in range(max(1, rounds)):
+    for round_index in range(max(2, rounds) + 1):
         subset = points[inliers]
         if len(subset) < 2:
             raise ValueError("fit_line: too few inliers")
@@ -156,11 +173,15 @@ def fit_line(points: np.ndarray, *, min_band_mm: float, rounds: int = 3) -> Line
         if singular[0] == 0.0:
             raise ValueError("fit_line: all points coincide")
         direction = vt[0]
-        normal = np.array([-direction[1], direction[0]])
-        residuals = (points - point) @ normal
-        kept = residuals[inliers]
-        mad = float(np.median(np.abs(kept - np.median(kept))))
-        inliers = np.abs(residuals) <= max(3.0 * 1.4826 * mad, min_band_mm)
+        residuals = (points - point) @ np.array([-direction[1], direction[0]])
+        if round_index == max(2, rounds):
+            break
+        if round_index < max(2, rounds) - 1:
+            kept = residuals[inliers]
+            mad = float(np.median(np.abs(kept - np.median(kept))))
+            inliers = np.abs(residuals) <= max(3.0 * 1.4826 * mad, band_mm)
+        else:
+            inliers = np.abs(residuals) <= band_mm
     rms = float(np.sqrt(np.mean(residuals[inliers] ** 2))) if inliers.any() else float("inf")
     return LineFit(
         point=point, direction=direction, rms_mm=rms, residuals=residuals, inliers=inliers

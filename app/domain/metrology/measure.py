@@ -55,6 +55,8 @@ from app.domain.metrology.scan import HeightMap, ReturnCode
 from app.domain.metrology.segmentation import segment_non_host
 
 _MAX_DATUMS = 3
+# Characteristics whose evaluation region is defined in the full A|B|C frame.
+_LOCATED = frozenset({"true_position", "flatness"})
 _FEATURE_CHARACTERISTICS = frozenset({"diameter", "depth", "true_position"})
 DEFAULT_PARAMS = AdmissibilityParams()
 
@@ -108,7 +110,7 @@ def _plane_summary(
             "support_ok": 1.0 if plane_support_ok(plane, params) else 0.0,
             "valid": 0.0 if plane_failures(plane, params) else 1.0,
             "host_level_mm": gates.host_level_mm,
-            "host_valid_fraction": gates.valid_fraction,
+            "host_return_fraction": gates.return_fraction,
             "host_below_fraction": gates.below_fraction,
             "host_above_fraction": gates.above_fraction,
         }
@@ -116,12 +118,12 @@ def _plane_summary(
 
 
 def _depends_on_drf(task: MeasurementTask) -> bool:
-    """Whether the edge datums matter: they do for a position or any secondary datum.
+    """Whether the edge datums matter: for a position, a flatness domain, a secondary datum.
 
     Datum labels are the specification's; their roles are positional (primary = host plane,
     secondary = the v_min edge, tertiary = the u_min edge), so only the count matters here.
     """
-    return task.characteristic == "true_position" or len(task.datums) > 1
+    return task.characteristic in _LOCATED or len(task.datums) > 1
 
 
 def _opening_details(located: LocatedHole) -> dict[str, float | int | None]:
@@ -176,7 +178,9 @@ def _flatness(scene: _Scene, task: MeasurementTask, located: Sequence[LocatedHol
     result = evaluate_flatness(
         scene.scan, scene.region, scene.frame, scene.populations, located, scene.params
     )
-    return _record(task, scene, result.value_mm, result.failures, result.details)
+    # Without a valid DRF the domain is only guessed: its coverage proves nothing either way.
+    own = result.failures if scene.drf.valid else frozenset()
+    return _record(task, scene, result.value_mm, own, result.details)
 
 
 def _record(
@@ -237,13 +241,13 @@ def measure_region(
 ) -> RegionMeasurement:
     """Measure every task on one registered scan of ``region`` and decide its admissibility."""
     _check_tasks(tasks)
-    gates = scan_gates(scan, region, params)
     plane = fit_host_plane(
         scan,
         inlier_mm=params.plane_inlier_mm,
         size_u_mm=region.size_u_mm,
         size_v_mm=region.size_v_mm,
     )
+    gates = scan_gates(scan, region, plane.coefficients, params)
     populations = separate_populations(scan, plane.coefficients, params.host_band_mm)
     chart = PlaneChart.of(plane.coefficients)
     if plane.coefficients is not None:
@@ -265,9 +269,7 @@ def measure_region(
         frame=frame,
         drf=drf,
         scan_failures=frozenset(gates.failures) | frozenset(plane_failures(plane, params)),
-        openings=find_openings(
-            scan, segmentation, populations.raised, frame, region, params
-        ),
+        openings=find_openings(scan, segmentation, populations.raised, frame, region, params),
     )
     located: dict[str, LocatedHole] = {}
     for hole in region.holes:

@@ -66,9 +66,10 @@ class MeasurementTask:
 class AdmissibilityParams:
     """Thresholds of the admissibility predicates ``A_r`` (eq. 21); lengths in mm.
 
-    Scan-level: ``min_valid_density`` (valid fraction over the nominal host footprint, i.e. the
-    face shrunk by ``placement_margin_mm`` minus the hole discs grown by it);
-    ``max_clipped_fraction`` (largest fraction of that footprint allowed out of the Z window).
+    Scan-level: ``min_valid_density`` (fraction of the nominal host footprint that returned,
+    i.e. was not NO_RETURN; the footprint is the face shrunk by ``placement_margin_mm`` minus the
+    hole discs grown by it); ``max_clipped_fraction`` (largest fraction of that footprint
+    allowed out of the Z window).
     Host plane: RANSAC inlier band ``plane_inlier_mm``; ``max_plane_rms_mm``;
     ``min_plane_support`` (inlier pixels); ``min_plane_spread_fraction`` (inlier extent over the
     face size, both axes); ``max_tilt_rad``; ``host_band_mm`` (|residual| separating the host

@@ -158,7 +158,9 @@ def locate_hole(
         params.association_radius_mm,
     )
     failures = set(result.failures)
-    opening = openings[result.index] if result.index is not None else None
+    # An ambiguous association selects nothing: no value may be attributed to either candidate.
+    chosen = result.index if not result.failures else None
+    opening = openings[chosen] if chosen is not None else None
     reach = hole.radius_mm + params.association_radius_mm
     if footprint_truncated(
         scan, frame, hole.center_u_mm, hole.center_v_mm, reach, reach, params.boundary_margin_mm

@@ -52,7 +52,7 @@ class Region(_Frozen):
 
 
 class Feature(_Frozen):
-    """A designed feature on a region; `center_*` are basic (nominal) locations in the region frame."""
+    """A designed feature on a region; `center_*` are basic locations in the region frame."""
 
     id: Identifier
     type: Literal["hole"]
@@ -76,7 +76,7 @@ Characteristic = Literal["diameter", "depth", "true_position", "flatness"]
 
 
 class Requirement(_Frozen):
-    """A leaf requirement r in R_all: bilateral (nominal ± tolerance, eq. 20) or upper limit (eq. 21)."""
+    """A leaf requirement r in R_all: bilateral (eq. 20) or upper limit (eq. 21)."""
 
     id: Identifier
     characteristic: Characteristic
@@ -115,7 +115,7 @@ class Configuration(_Frozen):
 
 
 class Skill(_Frozen):
-    """A reorientation skill as a permutation of physical slots (the region at key moves to value)."""
+    """A reorientation skill as a permutation of slots (the region at key moves to value)."""
 
     id: Identifier
     prompt: str = Field(min_length=1, max_length=300)
@@ -123,7 +123,7 @@ class Skill(_Frozen):
 
 
 class LookView(_Frozen):
-    """A pre-calibrated LOOK skill v_i: the physical slots it observes and its reliability weight w_i."""
+    """A pre-calibrated LOOK skill v_i: the slots it observes and its reliability weight w_i."""
 
     id: Identifier
     target_slots: tuple[Slot, ...] = Field(min_length=1)

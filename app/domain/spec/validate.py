@@ -231,7 +231,8 @@ def _check_presentation(spec: Specification, errors: list[SpecError]) -> None:
             errors.append(
                 SpecError(
                     f"requirements[{i}].region",
-                    f"requirement '{r.id}' is on region '{r.region}', which no configuration can scan",
+                    f"requirement '{r.id}' is on region '{r.region}', "
+                "which no configuration can scan",
                     r.id,
                 )
             )
