@@ -12,7 +12,8 @@ COPY pyproject.toml README.md alembic.ini ./
 COPY app ./app
 COPY migrations ./migrations
 COPY specs ./specs
-RUN pip install --no-cache-dir .
+# Editable, so the shipped specs/ and migrations/ resolve beside the package.
+RUN pip install --no-cache-dir -e .
 
 USER frame
 ENV FRAME_DATA_DIR=/var/lib/frame

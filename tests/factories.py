@@ -3,24 +3,18 @@
 from __future__ import annotations
 
 import copy
-from pathlib import Path
 from typing import Any
 
-import yaml
-
 from app.domain.spec import Specification, SpecIndex, parse_specification
+from app.harness import SPECS, specimen_document
+from app.harness import spec_document as _spec_document
 
-SPECS = Path(__file__).resolve().parent.parent / "specs"
+__all__ = ["SPECS", "cube_index", "cube_spec", "spec_document", "specimen_document"]
 
 
 def spec_document(name: str = "cube-l1") -> dict[str, Any]:
     """A fresh, mutable copy of a shipped specification document."""
-    return copy.deepcopy(yaml.safe_load((SPECS / f"{name}.yaml").read_text()))
-
-
-def specimen_document(kind: str = "conforming") -> dict[str, Any]:
-    """A shipped cube-l1 specimen document."""
-    return yaml.safe_load((SPECS / f"cube-l1.specimen-{kind}.yaml").read_text())
+    return copy.deepcopy(_spec_document(name))
 
 
 def cube_spec(name: str = "cube-l1") -> Specification:

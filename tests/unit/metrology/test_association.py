@@ -70,7 +70,9 @@ def test_out_of_tolerance_feature_is_not_swapped_for_one_closer_to_nominal() -> 
         MeasurementTask("H1-POS", "true_position", "H1"),
         MeasurementTask("H2-DIA", "diameter", "H2", ("A",)),
     ]
-    result = measure_region(scan_of(face, plan_for(region), placement=TYPICAL_PLACEMENT), region, tasks)
+    result = measure_region(
+        scan_of(face, plan_for(region), placement=TYPICAL_PLACEMENT), region, tasks
+    )
     records = by_requirement(result.measurements)
     assert records["H1-DIA"].admissible and abs(records["H1-DIA"].value_mm - 6.30) < 0.010
     assert records["H1-POS"].admissible and abs(records["H1-POS"].value_mm - 0.90) < 0.010

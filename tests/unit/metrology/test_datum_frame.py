@@ -32,7 +32,10 @@ PARAMS = AdmissibilityParams()
 
 def _frame(scan: HeightMap, region: RegionGeometry) -> DatumFrame:
     plane = fit_host_plane(
-        scan, inlier_mm=PARAMS.plane_inlier_mm, size_u_mm=region.size_u_mm, size_v_mm=region.size_v_mm
+        scan,
+        inlier_mm=PARAMS.plane_inlier_mm,
+        size_u_mm=region.size_u_mm,
+        size_v_mm=region.size_v_mm,
     )
     pops = separate_populations(scan, plane.coefficients, PARAMS.host_band_mm)
     return build_drf(scan, pops.host, region, PlaneChart.of(plane.coefficients), PARAMS)
