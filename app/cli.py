@@ -141,6 +141,20 @@ def measure(scan: Path, spec: Path, region: str,
         typer.echo(f"{m.requirement_id:12s} {m.characteristic:14s} {value:>10s} mm  {state}")
 
 
+@cli.command("export-scan")
+def export_scan(scan: Path, out: Path) -> None:
+    """Write a stored scan file as a PLY point cloud (mm, region frame) for a 3-D viewer."""
+    from app.domain.metrology.scan import ScanFormatError, scan_from_bytes
+    from app.exports import write_ply
+
+    try:
+        hm, _ = scan_from_bytes(scan.read_bytes())
+    except (OSError, ScanFormatError) as exc:
+        raise typer.BadParameter(f"{scan}: {exc}", param_hint="scan") from None
+    count = write_ply(hm, out)
+    typer.echo(f"wrote {count} points to {out}")
+
+
 @cli.command()
 def demo(data_dir: DataDir = None,
          specimen: Annotated[str, typer.Option(help="conforming | nonconforming")] = "conforming",

@@ -4,10 +4,13 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
+import open3d as o3d
 from typer.testing import CliRunner
 
 from app.cli import cli
 from app.domain.episode import events as ev
+from app.domain.metrology.scan import scan_from_bytes
 from tests.cell import InProcessCell, of_type
 from tests.factories import SPECS
 
@@ -28,3 +31,12 @@ def test_measuring_a_stored_scan_offline_reproduces_the_admitted_values(tmp_path
         assert f"{e.value_mm:.4f}" in lines[e.requirement] and "ADMITTED" in lines[e.requirement]
     bad = CliRunner().invoke(cli, ["measure", str(scan), str(SPECS / "cube-l1.yaml"), "face_Q"])
     assert bad.exit_code != 0 and "unknown region" in bad.output
+
+    ply = tmp_path / "scan.ply"
+    out = CliRunner().invoke(cli, ["export-scan", str(scan), str(ply)])
+    assert out.exit_code == 0, out.output
+    hm, _ = scan_from_bytes(scan.read_bytes())
+    cloud = o3d.io.read_point_cloud(str(ply))
+    points = np.asarray(cloud.points)
+    assert len(points) == int(np.isfinite(hm.height).sum()) > 100_000
+    assert abs(float(np.median(points[:, 2]))) < 0.05     # mostly host surface, w ≈ 0 mm

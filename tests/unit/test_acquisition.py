@@ -136,7 +136,9 @@ def test_fixes_that_cannot_be_applied_are_infeasible() -> None:
         apply_fix(widest, AcquisitionFix("larger_z_range"))
     assert raised.value.reason == "NO_LARGER_Z_RANGE"
     with pytest.raises(AcquisitionInfeasible) as raised:
-        apply_fix(plan_scan(FACE, -0.1, 0.1), AcquisitionFix("shift_z_center", z_center_shift_mm=31))
+        apply_fix(
+            plan_scan(FACE, -0.1, 0.1), AcquisitionFix("shift_z_center", z_center_shift_mm=31)
+        )
     assert raised.value.reason == "Z_CENTER_OUT_OF_LIMITS"
     with pytest.raises(AcquisitionInfeasible) as raised:
         apply_fix(plan_scan(FACE, -0.1, 0.1), AcquisitionFix("widen_patch", patch_grow_mm=19.0))

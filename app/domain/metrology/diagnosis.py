@@ -7,7 +7,8 @@ out-of-tolerance record is simply ``ADMITTED``.
 Targeted fixes, in precedence order (the first that applies is proposed):
 
 1. Z clipping → ``shift_z_center`` by the observed host level when the host is seen off its
-   nominal level w = 0 by more than ``HOST_LEVEL_TOLERANCE_MM``, else ``larger_z_range``;
+   nominal level w = 0 by more than ``HOST_LEVEL_TOLERANCE_MM`` in the direction of the
+   clipping (low for BELOW, high for ABOVE), else ``larger_z_range``;
 2. boundary contact or truncation → ``widen_patch``;
 3. missing returns (low density, low interior coverage) → ``exposure``;
 4. a host plane without enough support → ``widen_patch``; an unstable tilt or fit → ``repeat``;
@@ -51,15 +52,21 @@ class Diagnosis:
 def _targeted_fix(
     failures: set[str], plane: Mapping[str, float]
 ) -> tuple[AcquisitionFix, str] | None:
-    if F.Z_CLIPPED_BELOW in failures or F.Z_CLIPPED_ABOVE in failures:
+    below, above = F.Z_CLIPPED_BELOW in failures, F.Z_CLIPPED_ABOVE in failures
+    if below or above:
         level = plane.get("host_level_mm")
-        if level is not None and abs(level) > HOST_LEVEL_TOLERANCE_MM:
+        # Shifting helps only when the host moved the same way as the clipped data.
+        moved = level is not None and (
+            (below and not above and level < -HOST_LEVEL_TOLERANCE_MM)
+            or (above and not below and level > HOST_LEVEL_TOLERANCE_MM)
+        )
+        if moved and level is not None:
             return (
                 AcquisitionFix("shift_z_center", z_center_shift_mm=float(level)),
                 f"Z clipping with the host observed {level:+.3f} mm off its nominal level",
             )
-        seen = "not observed" if level is None else f"at its nominal level ({level:+.3f} mm)"
-        return AcquisitionFix("larger_z_range"), f"Z clipping with the host {seen}"
+        seen = "not observed" if level is None else f"at {level:+.3f} mm does not explain it"
+        return AcquisitionFix("larger_z_range"), f"Z clipping; the host level {seen}"
     if F.BOUNDARY_CONTACT in failures:
         return (
             AcquisitionFix("widen_patch", patch_grow_mm=DEFAULT_PATCH_GROW_MM),

@@ -144,7 +144,11 @@ class Measurement:
 
 @dataclass(frozen=True)
 class RegionMeasurement:
-    """All measurements of one scan of a region, with the reconstruction diagnostics."""
+    """All measurements of one scan of a region, with the reconstruction diagnostics.
+
+    ``common_failures`` lists every scan-level failure found; each record repeats those it
+    depends on (a diameter referenced to datum A alone does not depend on edges B and C).
+    """
 
     region_id: str
     measurements: tuple[Measurement, ...]

@@ -1,4 +1,4 @@
-"""Diagnostic mapping: failures → targeted fix, change of access, or unresolved (evidence-driven)."""
+"""Diagnostic mapping: failures → targeted fix, change of access, or unresolved."""
 
 from __future__ import annotations
 
@@ -43,6 +43,8 @@ def test_admitted_records_are_admitted_whatever_their_value() -> None:
         ((F.Z_CLIPPED_BELOW,), {"host_level_mm": -1.5}, "shift_z_center", -1.5),
         ((F.Z_CLIPPED_ABOVE,), {"host_level_mm": 2.0}, "shift_z_center", 2.0),
         ((F.Z_CLIPPED_BELOW,), {"host_level_mm": 0.03}, "larger_z_range", 0.0),
+        ((F.Z_CLIPPED_BELOW,), {"host_level_mm": 1.0}, "larger_z_range", 0.0),
+        ((F.Z_CLIPPED_BELOW, F.Z_CLIPPED_ABOVE), {"host_level_mm": 1.0}, "larger_z_range", 0.0),
         ((F.Z_CLIPPED_ABOVE,), {}, "larger_z_range", 0.0),
         ((F.BOUNDARY_CONTACT, F.ARC_COVERAGE), {}, "widen_patch", 0.0),
         ((F.BOUNDARY_CONTACT, F.DRF_INVALID), {}, "widen_patch", 0.0),
