@@ -28,6 +28,6 @@ def write_ply(hm: HeightMap, path: Path) -> int:
         span = float(np.ptp(w)) or 1.0
         t = ((w - w.min()) / span)[:, None]
         cloud.colors = o3d.utility.Vector3dVector(np.hstack([t, 0.3 * np.ones_like(t), 1 - t]))
-    if not o3d.io.write_point_cloud(str(path), cloud, write_ascii=False):
+    if not o3d.io.write_point_cloud(path, cloud, write_ascii=False):
         raise OSError(f"open3d could not write {path}")
     return len(pts)

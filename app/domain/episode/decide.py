@@ -13,7 +13,7 @@ from dataclasses import dataclass
 from functools import cached_property
 from typing import Any
 
-from app.domain.acquisition import apply_fix
+from app.domain.acquisition import AcquisitionInfeasible, apply_fix
 from app.domain.conformance import uncovered, verdict
 from app.domain.correspondence import compile_look_set, gate
 from app.domain.episode import events as ev
@@ -233,7 +233,11 @@ class _Builder:
         p = dispatch(self.ix, self.state, request, propose(request))
         assert p.region is not None and self.state.configuration is not None
         x = self.state.configuration
-        plan = initial_plan(self.ix, p.region, p.requirements)
+        try:
+            plan = initial_plan(self.ix, p.region, p.requirements)
+        except AcquisitionInfeasible as exc:
+            self.unresolve(f"no feasible acquisition of {p.region}: {exc}")
+            return
         self.dispatch(
             "Scan",
             {
@@ -337,7 +341,11 @@ class _Builder:
         )
         if dx.kind == "REACQUIRE" and dx.fix is not None:
             remaining = [r for r in todo if r not in self.state.evidence]
-            plan = apply_fix(plan_from_dict(payload["plan"]), dx.fix)
+            try:
+                plan = apply_fix(plan_from_dict(payload["plan"]), dx.fix)
+            except AcquisitionInfeasible as exc:
+                self.unresolve(f"the fix for {region} is not feasible: {exc}")
+                return
             self.dispatch(
                 "Scan",
                 {
