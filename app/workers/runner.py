@@ -30,10 +30,11 @@ class Worker:
 
     def __init__(self, role: str, worker_id: str, ledger: Ledger, service: EpisodeService,
                  handlers: Mapping[str, Handler], *, lease_seconds: float = 15.0,
-                 poll_seconds: float = 0.5) -> None:
+                 poll_seconds: float = 0.5, max_deliveries: int = 5) -> None:
         self.role, self.worker_id = role, worker_id
         self.ledger, self.service, self.handlers = ledger, service, handlers
         self.lease_seconds, self.poll_seconds = lease_seconds, poll_seconds
+        self.max_deliveries = max_deliveries
         self.stop = threading.Event()
         self.completed = 0
 
@@ -51,8 +52,20 @@ class Worker:
         while not self.stop.is_set():
             if max_commands is not None and self.completed >= max_commands:
                 return
-            if not self.run_once():
+            try:
+                if self.run_once():
+                    continue
+            except Exception:
+                # The ledger may be briefly unreachable (restart, failover): an unrecorded
+                # outcome is re-delivered when its lease runs out, so wait and carry on.
+                logger.exception("%s: could not record an outcome; retrying", self.worker_id)
+                self.stop.wait(self.poll_seconds)
+                continue
+            try:
                 self.ledger.wait_for_commands(self.role, self.poll_seconds)
+            except Exception:
+                logger.exception("%s: waiting for commands failed", self.worker_id)
+                self.stop.wait(self.poll_seconds)
 
     def run_once(self) -> bool:
         """Claim and execute at most one command; False when there was none."""
@@ -62,6 +75,10 @@ class Worker:
         handler = self.handlers.get(claimed.type)
         with LeaseKeeper(self.ledger, claimed, self.lease_seconds) as keeper:
             try:
+                if claimed.attempt > self.max_deliveries:
+                    # A command that keeps killing or stalling its workers becomes a recorded
+                    # failure instead of an endless re-delivery loop.
+                    raise DeviceError(f"gave up after {claimed.attempt - 1} deliveries")
                 if handler is None:
                     raise DeviceError(f"role {self.role} has no handler for {claimed.type}")
                 outcome = handler(claimed)
