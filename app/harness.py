@@ -51,14 +51,16 @@ class InProcessCell:
         stored, _ = self.container.catalog.register(spec_document(spec_name))
         return stored.revision
 
-    def start(self, order_id: str, *, spec: str = "cube-l1", specimen: str = "conforming",
+    def start(self, order_id: str, *, spec: str = "cube-l1",
+              specimen: str | dict[str, Any] = "conforming",
               configuration: str = "A-up.E-left", seed: int = 11,
               faults: dict[str, Any] | None = None, instruction: str = INSTRUCTION,
               budgets: ev.Budgets | None = None) -> str:
         """Place a part and accept a work order for it; returns the episode id."""
         rev = self.register(spec)
         serial = f"P-{order_id}"
-        self.world.place(new_part(serial, spec_document(spec), specimen_document(specimen),
+        built = specimen if isinstance(specimen, dict) else specimen_document(specimen)
+        self.world.place(new_part(serial, spec_document(spec), built,
                                   configuration, seed, SimFaults(**(faults or {}))))
         order = ev.WorkOrderAccepted(
             episode_id=episode_id_for(order_id), order_id=order_id, specification=rev,

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import copy
 from collections.abc import Iterator
 from itertools import groupby
 from pathlib import Path
@@ -11,6 +12,7 @@ import pytest
 from app.domain.episode import events as ev
 from app.domain.episode.replay import replay
 from tests.cell import InProcessCell, actions, of_type
+from tests.factories import specimen_document
 
 pytestmark = pytest.mark.slow
 
@@ -124,3 +126,15 @@ def test_replay_reports_a_decision_that_was_altered(sqlite_cell: InProcessCell) 
     # the altered value also reached the recorded conformance decision, which is reported too
     assert all("value_mm" in d.message or "deviation_mm" in d.message
                for d in report.divergences)
+
+
+def test_a_badly_bowed_face_is_measured_nonconforming_not_left_unresolved(
+        sqlite_cell: InProcessCell) -> None:
+    built = copy.deepcopy(specimen_document("conforming"))
+    built["regions"]["face_A"]["flatness_bow_mm"] = 0.060        # limit: 0.030
+    ep = sqlite_cell.run(sqlite_cell.start("WO-8", specimen=built,
+                                           instruction="check the mounting face"))
+    assert ep.state.scope == ("A-FLAT",)
+    assert ep.state.outcome == "NO-PASS"
+    flat = of_type(ep, ev.EvidenceAdmitted)[0]
+    assert 0.040 < flat.value_mm < 0.065

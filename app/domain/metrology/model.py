@@ -92,7 +92,7 @@ class AdmissibilityParams:
     max_clipped_fraction: float = 0.002
     placement_margin_mm: float = 1.0
     plane_inlier_mm: float = 0.03
-    max_plane_rms_mm: float = 0.005
+    max_plane_rms_mm: float = 0.05
     min_plane_support: int = 10_000
     min_plane_spread_fraction: float = 0.5
     max_tilt_rad: float = 0.035

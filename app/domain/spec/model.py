@@ -93,7 +93,7 @@ class AdmissibilityDefaults(_Frozen):
     """Admissibility parameters A that a specification may tighten (defaults are the service's)."""
 
     min_valid_density: float = Field(default=0.90, gt=0, le=1)
-    max_plane_rms_mm: float = Field(default=0.005, gt=0)
+    max_plane_rms_mm: float = Field(default=0.05, gt=0)
     association_radius_mm: float = Field(default=1.0, gt=0)
     max_circle_rms_mm: float = Field(default=0.010, gt=0)
     min_arc_coverage: float = Field(default=0.85, gt=0, le=1)

@@ -30,7 +30,12 @@ from metrology_builders import (
 from app.domain.acquisition import AcquisitionPlan
 from app.domain.metrology import failures as F
 from app.domain.metrology.measure import measure_region
-from app.domain.metrology.model import Measurement, MeasurementTask, RegionMeasurement
+from app.domain.metrology.model import (
+    AdmissibilityParams,
+    Measurement,
+    MeasurementTask,
+    RegionMeasurement,
+)
 from app.domain.metrology.scan import HeightMap
 from app.sim.profiler import ProfilerModel
 
@@ -106,11 +111,20 @@ def test_many_missing_returns_is_low_density() -> None:
     assert F.LOW_DENSITY in result.common_failures
 
 
-def test_strongly_bowed_host_fails_the_tilt_residual() -> None:
-    # A 60 µm saddle leaves a host-plane rms of ~12 µm > 5 µm.
-    _, result = _measure(scan_of(replace(FACE, flatness_bow_mm=0.06), plan_for(REGION)))
+def test_a_plane_rms_above_its_limit_fails_the_tilt_residual() -> None:
+    # A 60 µm saddle leaves a host-plane rms of ~12 µm, above a 5 µm limit set in A ...
+    scan = scan_of(replace(FACE, flatness_bow_mm=0.06), plan_for(REGION))
+    result = measure_region(scan, REGION, all_tasks(REGION),
+                            AdmissibilityParams(max_plane_rms_mm=0.005))
     assert result.common_failures == (F.TILT_RESIDUAL,)
     assert result.plane["rms_mm"] > 0.005
+
+
+def test_a_bowed_but_planar_host_is_admitted_so_its_flatness_can_fail() -> None:
+    # ... but under the default limit it is form error to measure, not an invalid plane.
+    _, result = _measure(scan_of(replace(FACE, flatness_bow_mm=0.06), plan_for(REGION)))
+    assert F.TILT_RESIDUAL not in result.common_failures
+    assert 0.005 < result.plane["rms_mm"] < 0.05
 
 
 def test_unscanned_datum_edge_invalidates_only_what_depends_on_it() -> None:
