@@ -8,6 +8,7 @@ from fastapi import FastAPI, Request
 from fastapi.encoders import jsonable_encoder
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
+from sqlalchemy.exc import OperationalError
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
 from app.catalog import SpecificationNotFound
@@ -85,6 +86,14 @@ def install(app: FastAPI) -> None:
     async def _http(request: Request, exc: StarletteHTTPException) -> JSONResponse:
         return problem_response(request, Problem(
             exc.status_code, "http-" + str(exc.status_code), str(exc.detail), str(exc.detail)))
+
+    @app.exception_handler(OperationalError)
+    async def _ledger_down(request: Request, exc: OperationalError) -> JSONResponse:
+        response = problem_response(request, Problem(
+            503, "ledger-unavailable", "Ledger unavailable",
+            "the ledger database could not be reached; nothing was stored, retry later"))
+        response.headers["Retry-After"] = "5"
+        return response
 
     @app.exception_handler(Exception)
     async def _unexpected(request: Request, exc: Exception) -> JSONResponse:

@@ -107,3 +107,13 @@ def test_same_order_twice_is_one_episode_and_a_changed_reuse_conflicts(api: Clie
     assert api.get(f"/v1/episodes/{episode}/events").json() == events_before
     assert len(api.get("/v1/episodes").json()) == 1
     assert_problem(api.get("/v1/episodes/nope"), 404)
+
+
+def test_an_unreachable_ledger_answers_503_with_a_problem(tmp_path: Path) -> None:
+    url = "postgresql+psycopg://postgres@127.0.0.1:1/none?connect_timeout=1"
+    container = bootstrap(Settings(data_dir=tmp_path, database_url=url))
+    # the ledger connects lazily: the app starts, and each request finds the database down
+    with serve_in_thread(container) as client:
+        r = client.post("/v1/work-orders", json=order("a" * 64))
+        body = assert_problem(r, 503)
+        assert r.headers["retry-after"] == "5" and "nothing was stored" in body["detail"]
