@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 from datetime import UTC, datetime
 from pathlib import Path
 from typing import Annotated, Any
@@ -107,7 +108,7 @@ def replay(episode_id: str, data_dir: DataDir = None, database_url: DbUrl = None
         ep = c.service.read(episode_id)
         assert ep.state.order is not None
         report = run_replay(c.service.context(ep.state.order.specification), ep.events,
-                            c.service.load_scan)
+                            c.service.load_scans)
     finally:
         c.close()
     typer.echo(f"episode {episode_id}: {report.events} events, {report.inputs} inputs, "
@@ -120,21 +121,61 @@ def replay(episode_id: str, data_dir: DataDir = None, database_url: DbUrl = None
 
 
 @cli.command()
-def measure(scan: Path, spec: Path, region: str,
-            requirement: Annotated[list[str] | None, typer.Option()] = None) -> None:
-    """Measure a stored scan file (frame-scan .npz) offline against a specification."""
-    from app.domain.episode.measurement import admissibility, region_geometry, tasks
-    from app.domain.metrology.measure import measure_region
-    from app.domain.metrology.scan import scan_from_bytes
-    from app.domain.spec import SpecIndex, parse_specification
+def measure(
+    spec: Annotated[Path, typer.Option(help="specification (YAML or JSON)")],
+    scan: Annotated[list[Path], typer.Option(help="scan file (frame-scan .npz); give two for "
+                                                  "the forward and reverse sweeps of one "
+                                                  "acquisition")],
+    requirement: Annotated[list[str] | None, typer.Option(help="requirement id (repeat); "
+                                                         "default: all on the region")] = None,
+    region: Annotated[str | None, typer.Option(help="default: the region the scan names")] = None,
+    as_json: Annotated[bool, typer.Option("--json", help="print JSON")] = False,
+    pose_sync: Annotated[bool, typer.Option(help="place profiles at the recorded robot poses "
+                                                 "(when the file has them)")] = True,
+) -> None:
+    """Measure a stored scan offline, by the same code path as the episode pipeline."""
+    from app.domain.episode.measurement import finite, measure_scan
+    from app.domain.metrology.scan import ScanFormatError, scan_from_bytes
+    from app.domain.spec import SpecificationInvalid, SpecIndex, parse_specification
 
-    index = SpecIndex(parse_specification(_load(spec)))
+    try:
+        index = SpecIndex(parse_specification(_load(spec)))
+    except SpecificationInvalid as exc:
+        raise typer.BadParameter(f"{spec}: {exc}", param_hint="--spec") from None
+    if not 1 <= len(scan) <= 2:
+        raise typer.BadParameter("give one scan file, or two of one acquisition",
+                                 param_hint="--scan")
+    maps, metas = [], []
+    for path in scan:
+        try:
+            hm, meta = scan_from_bytes(path.read_bytes())
+        except (OSError, ScanFormatError) as exc:
+            raise typer.BadParameter(f"{path}: {exc}", param_hint="--scan") from None
+        maps.append(hm)
+        metas.append(meta)
+    region = region or maps[0].meta.region_id
     if region not in index.regions:
-        raise typer.BadParameter(f"unknown region '{region}'", param_hint="region")
+        raise typer.BadParameter(f"unknown region '{region}'", param_hint="--region")
     reqs = requirement or [r.id for r in index.spec.requirements if r.region == region]
-    hm, meta = scan_from_bytes(scan.read_bytes())
-    result = measure_region(hm, region_geometry(index, region), tasks(index, reqs),
-                            admissibility(index))
+    unknown = [r for r in reqs if r not in index.requirements
+               or index.requirements[r].region != region]
+    if unknown:
+        raise typer.BadParameter(f"not requirements on {region}: {', '.join(unknown)}",
+                                 param_hint="--requirement")
+    try:
+        result = measure_scan(index, maps, region, reqs, pose_sync=pose_sync)
+    except ValueError as exc:       # e.g. two sweeps that are not of one acquisition
+        raise typer.BadParameter(str(exc), param_hint="--scan") from None
+    if as_json:
+        typer.echo(json.dumps({
+            "region": region, "specification": index.revision, "scans": metas,
+            "scan_level_failures": list(result.common_failures),
+            "measurements": [{"requirement": m.requirement_id,
+                              "characteristic": m.characteristic, "value_mm": m.value_mm,
+                              "admissible": m.admissible, "failures": list(m.failures),
+                              "details": finite(m.details)} for m in result.measurements],
+        }, indent=2, sort_keys=True))
+        return
     for m in result.measurements:
         value = "-" if m.value_mm is None else f"{m.value_mm:.4f}"
         state = "ADMITTED" if m.admissible else "REJECTED " + ",".join(m.failures)

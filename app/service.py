@@ -80,6 +80,12 @@ class EpisodeService:
         """A stored height map by its content hash."""
         return scan_from_bytes(self.blobs.get(sha256))[0]
 
+    def load_scans(self, event: ev.ScanAcquired) -> list[HeightMap]:
+        """The height maps of one acquisition: forward sweep, then the reverse one if any."""
+        names = [event.scan_sha256] + ([event.reverse_scan_sha256]
+                                       if event.reverse_scan_sha256 else [])
+        return [self.load_scan(n) for n in names]
+
     def read(self, episode_id: str) -> Episode:
         """Read and fold an episode."""
         recorded = self.ledger.read_stream(stream_of(episode_id))
@@ -113,10 +119,10 @@ class EpisodeService:
             state = fold(events)
             order = state.order or incoming
             assert isinstance(order, ev.WorkOrderAccepted)
-            scan = (self.load_scan(incoming.scan_sha256)
-                    if isinstance(incoming, ev.ScanAcquired) and not state.closed
-                    and incoming.command_id in state.pending else None)
-            decision = decide(self.context(order.specification), state, incoming, scan)
+            scans = (self.load_scans(incoming)
+                     if isinstance(incoming, ev.ScanAcquired) and not state.closed
+                     and incoming.command_id in state.pending else [])
+            decision = decide(self.context(order.specification), state, incoming, scans)
             new = [NewEvent(incoming.type_name(), ev.to_payload(incoming),
                             incoming.schema_version, key)]
             new += [NewEvent(e.type_name(), ev.to_payload(e), e.schema_version)

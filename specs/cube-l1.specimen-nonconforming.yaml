@@ -7,12 +7,12 @@ specification: cube-l1
 regions:
   face_A:
     flatness_bow_mm: 0.010
-    holes:
+    features:
       H1: {center_u_mm: 8.006, center_v_mm: 8.004, diameter_mm: 6.004}
       H2: {center_u_mm: 32.010, center_v_mm: 7.992, diameter_mm: 5.930}
       H3: {center_u_mm: 31.990, center_v_mm: 32.004, diameter_mm: 6.010}
       H4: {center_u_mm: 8.003, center_v_mm: 31.996, diameter_mm: 5.996}
   face_B:
     flatness_bow_mm: 0.007
-    holes:
+    features:
       H5: {center_u_mm: 19.995, center_v_mm: 20.004, diameter_mm: 8.010, depth_mm: 6.080}

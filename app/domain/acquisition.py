@@ -102,12 +102,28 @@ def select_z_window(
     return ZWindow(range_mm=range_mm, center_mm=center, f_max_hz=f_max)
 
 
+# Angle between the laser plane and the camera's line of sight: a recess of depth d shadows a
+# band of about d * tan(angle) of its floor next to one wall (LJ-X8200 geometry, approximately).
+TRIANGULATION_ANGLE_RAD = 0.35
+# A second, reverse sweep is planned when that shadow would cover more than this fraction of
+# the feature's width: the floor and the far wall would otherwise be seen from one side only.
+SHADOW_FRACTION_FOR_FUSION = 0.5
+
+
+def needs_two_directions(depth_mm: float, width_mm: float) -> bool:
+    """Whether a recess is deep enough, for its width, that one sweep direction is not enough."""
+    return depth_mm * math.tan(TRIANGULATION_ANGLE_RAD) > SHADOW_FRACTION_FOR_FUSION * width_mm
+
+
 @dataclass(frozen=True)
 class AcquisitionPlan:
     """Validated scan configuration of one region (patch in region-frame mm).
 
     ``exposure_step`` counts exposure increases and ``attempt`` counts applied fixes, so a
-    revised plan always differs from the one it revises.
+    revised plan always differs from the one it revises. ``directions`` is 1 (one sweep) or 2
+    (a forward and a reverse sweep fused into one measurement, so a deep feature's occlusion
+    shadow on one wall is filled from the other direction); ``pose_sync`` places each profile
+    at the robot's timestamped pose instead of the commanded uniform grid.
     """
 
     region_id: str
@@ -122,6 +138,8 @@ class AcquisitionPlan:
     fov_u_mm: float = 80.0
     exposure_step: int = 0
     attempt: int = 0
+    directions: int = 1
+    pose_sync: bool = True
 
 
 def _sweep(window: ZWindow, pitch_v_mm: float, speed_limit_mm_s: float) -> tuple[float, float]:
@@ -181,7 +199,8 @@ def plan_scan(
     )
 
 
-FixKind = Literal["widen_patch", "shift_z_center", "larger_z_range", "exposure", "repeat"]
+FixKind = Literal["widen_patch", "shift_z_center", "larger_z_range", "exposure", "repeat",
+                  "second_direction"]
 
 
 @dataclass(frozen=True)
@@ -237,4 +256,6 @@ def apply_fix(
         )
     if fix.kind == "exposure":
         return replace(revised, exposure_step=plan.exposure_step + 1)
+    if fix.kind == "second_direction":
+        return replace(revised, directions=2)
     return revised

@@ -18,12 +18,18 @@ class EvidenceRecord:
     slot: str
     configuration: str
     scan_command_id: str
+    center: tuple[float, float] | None = None      # DRF centre of a located feature, mm
 
 
 def supports(index: SpecIndex, record: EvidenceRecord, requirement: Requirement) -> bool:
-    """e |=_{mu_e} r: the record is for r and its snapshot maps the scanned slot to r's region."""
+    """e |=_{mu_e} r: the record is for r and its snapshot maps the scanned slot to r's region.
+
+    A relation's record is formed from its constituents' records, which are audited themselves.
+    """
     if record.requirement != requirement.id:
         return False
+    if requirement.relates:
+        return True
     cfg = index.configurations.get(record.configuration)
     return cfg is not None and cfg.assignment.get(record.slot) == requirement.region
 
@@ -32,12 +38,13 @@ def uncovered(
     index: SpecIndex, scope: Iterable[str], evidence: Mapping[str, EvidenceRecord]
 ) -> tuple[str, ...]:
     """U_t of eq. 6 under the runtime coverage test of eq. 19 (scope order kept)."""
-    out = []
-    for rid in scope:
+    def covered(rid: str) -> bool:
+        req = index.requirements[rid]
         rec = evidence.get(rid)
-        if rec is None or not supports(index, rec, index.requirements[rid]):
-            out.append(rid)
-    return tuple(out)
+        return (rec is not None and supports(index, rec, req)
+                and all(covered(c) for c in req.relates))
+
+    return tuple(rid for rid in scope if not covered(rid))
 
 
 @dataclass(frozen=True)

@@ -35,6 +35,17 @@ def _timeline(events: Sequence[ev.Event]) -> list[dict[str, Any]]:
     return list(rows.values())
 
 
+def _provenance(rec: ev.EvidenceAdmitted | None,
+                rel: ev.RelationEvaluated | None) -> dict[str, Any] | None:
+    if rec is not None:
+        return {"scan_command_id": rec.scan_command_id, "scan_sha256": rec.scan_sha256,
+                "physical_slot": rec.slot, "spec_region": rec.region,
+                "configuration": rec.configuration, "gate": rec.gate, "details": rec.details}
+    if rel is not None:
+        return {"relation_of": rel.constituents, "failures": rel.failures}
+    return None
+
+
 def build_report(
     index: SpecIndex, events: Sequence[ev.Event], ledger: Mapping[str, Any] | None = None
 ) -> dict[str, Any]:
@@ -45,6 +56,7 @@ def build_report(
     admitted: dict[str, ev.EvidenceAdmitted] = {}
     correspondence: list[dict[str, Any]] = []
     verdict: ev.VerdictAuthorized | None = None
+    relations: dict[str, ev.RelationEvaluated] = {}
     for e in events:
         if isinstance(e, ev.EvidenceAdmitted):
             admitted.setdefault(e.requirement, e)
@@ -69,6 +81,8 @@ def build_report(
             correspondence.append({"decision": e.type_name(), **ev.to_payload(e)})
         elif isinstance(e, ev.ReorientVerified | ev.ReorientUnverified):
             correspondence.append({"decision": e.type_name(), **ev.to_payload(e)})
+        elif isinstance(e, ev.RelationEvaluated):
+            relations[e.requirement] = e
         elif isinstance(e, ev.VerdictAuthorized):
             verdict = e
     statuses = {s["requirement"]: s for s in state.statuses}
@@ -76,37 +90,22 @@ def build_report(
     for rid in state.scope:
         r = index.requirements[rid]
         rec = admitted.get(rid)
+        rel = relations.get(rid)
+        value = rec.value_mm if rec else (rel.value_mm if rel and not rel.failures else None)
         st = statuses.get(rid)
-        requirements.append(
-            {
-                "id": rid,
-                "characteristic": r.characteristic,
-                "region": r.region,
-                "feature": r.feature,
-                "nominal_mm": r.nominal_mm,
-                "tolerance_mm": r.tolerance_mm,
-                "upper_limit_mm": r.upper_limit_mm,
-                "datums": list(r.datums),
-                "brought_in_by": state.scope_via.get(rid),
-                "measured_mm": rec.value_mm if rec else None,
-                "admissible": rec is not None,
-                "status": ("CONFORMING" if st["conforming"] else "NONCONFORMING")
-                if st
-                else ("MEASURED" if rec else "NO_EVIDENCE"),
-                "attempts": attempts.get(rid, []),
-                "evidence": None
-                if rec is None
-                else {
-                    "scan_command_id": rec.scan_command_id,
-                    "scan_sha256": rec.scan_sha256,
-                    "physical_slot": rec.slot,
-                    "spec_region": rec.region,
-                    "configuration": rec.configuration,
-                    "gate": rec.gate,
-                    "details": rec.details,
-                },
-            }
-        )
+        if st:
+            status = "CONFORMING" if st["conforming"] else "NONCONFORMING"
+        else:
+            status = "MEASURED" if value is not None else "NO_EVIDENCE"
+        requirements.append({
+            "id": rid, "characteristic": r.characteristic, "region": r.region,
+            "feature": r.feature, "relates": list(r.relates), "nominal_mm": r.nominal_mm,
+            "tolerance_mm": r.tolerance_mm, "upper_limit_mm": r.upper_limit_mm,
+            "datums": list(r.datums), "brought_in_by": state.scope_via.get(rid),
+            "measured_mm": value, "admissible": value is not None, "status": status,
+            "attempts": attempts.get(rid, []),
+            "evidence": _provenance(rec, rel),
+        })
     return {
         "episode_id": state.episode_id,
         "order_id": order.order_id if order else None,

@@ -84,6 +84,8 @@ def expand(index: SpecIndex, concepts: Iterable[str]) -> dict[str, str]:
         concept = index.concepts[cid]
         for rid in concept.requirements:
             via.setdefault(rid, root)
+            for constituent in index.requirements[rid].relates:   # declared dependencies
+                via.setdefault(constituent, root)
         for inc in concept.includes:
             walk(inc, root)
 

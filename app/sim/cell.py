@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import json
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 import numpy as np
@@ -21,6 +21,11 @@ from app.sim.specimen import face_as_built, parse_specimen
 from app.sim.world import PartState, SimWorld, draw, random_placement
 
 LOOK_SECONDS, MATCH_SECONDS, REORIENT_SECONDS, SORT_SECONDS = 2.0, 0.8, 12.0, 8.0
+
+
+# The cell's profiler: the LJ-X8200 model with a measurement arm whose sweep speed varies by 1 %
+# rms (the commanded-speed grid is then wrong by tens of µm; the pose log corrects it).
+DEFAULT_PROFILER = ProfilerModel(sweep_jitter=0.01)
 
 
 def pace(time_scale: float, seconds: float) -> None:
@@ -53,7 +58,7 @@ class SimCell:
 
     def __init__(self, world: SimWorld, profiler: ProfilerModel | None = None) -> None:
         self.world = world
-        self.profiler = profiler or ProfilerModel()
+        self.profiler = profiler or DEFAULT_PROFILER
         self._index: dict[str, SpecIndex] = {}
 
     def index(self, part: PartState) -> SpecIndex:
@@ -156,7 +161,7 @@ class SimCell:
         part = self.world.update(serial, act)
         return self._provenance(part, command_id)
 
-    def scan(self, serial: str, plan: AcquisitionPlan, command_id: str
+    def scan(self, serial: str, plan: AcquisitionPlan, command_id: str, direction: int = 1
              ) -> tuple[HeightMap, dict[str, Any], float]:
         """Sweep the profiler over the face in the scan slot; returns map, provenance, seconds."""
         part = self.world.update(serial, lambda p: p.model_copy(update={"scans": p.scans + 1}))
@@ -167,15 +172,11 @@ class SimCell:
         face = face_as_built(ix, specimen, region)
         f = part.faults
         shrink = f.patch_shrink_mm if part.scans <= f.patch_shrink_scans else 0.0
-        model = ProfilerModel(
-            points_per_profile=self.profiler.points_per_profile,
-            pitch_u_mm=self.profiler.pitch_u_mm, z_noise_mm=self.profiler.z_noise_mm,
-            missing_rate=f.missing_rate,
-            triangulation_angle_rad=self.profiler.triangulation_angle_rad,
-            sweep_jitter=self.profiler.sweep_jitter)
+        model = replace(self.profiler, missing_rate=f.missing_rate)
         placement = Placement(**part.placement)
-        rng = draw(part.seed, "scan", command_id)
-        hm = simulate_scan(face, placement, plan, model, rng, patch_shrink_mm=shrink)
+        rng = draw(part.seed, "scan", command_id, direction)
+        hm = simulate_scan(face, placement, plan, model, rng, patch_shrink_mm=shrink,
+                           direction=direction)
         length = plan.patch_v_mm[1] - plan.patch_v_mm[0] + 2 * plan.lead_mm
         seconds = 3.0 + length / plan.v_s_mm_s
         prov = {**self._provenance(part, command_id), "sim_physical_region": region,

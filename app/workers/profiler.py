@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from typing import Any
+
 from app.domain.episode import events as ev
 from app.domain.episode.measurement import plan_from_dict
 from app.domain.metrology.scan import scan_to_bytes
@@ -24,10 +26,17 @@ class SimProfiler:
         """Sweep the planned patch and store the height map in the public scan format."""
         p = cmd.payload
         plan = plan_from_dict(p["plan"])
-        hm, prov, seconds = self.cell.scan(p["part_serial"], plan, cmd.command_id)
-        pace(self.time_scale, seconds)
-        sha = self.blobs.put(scan_to_bytes(hm, {"command_id": cmd.command_id,
-                                                "requested_region": p["region"]}))
-        return ev.ScanAcquired(command_id=cmd.command_id, region=p["region"], scan_sha256=sha,
+        shas: list[str] = []
+        total = 0.0
+        prov: dict[str, Any] = {}
+        for direction in (1, -1)[:plan.directions]:
+            hm, prov, seconds = self.cell.scan(p["part_serial"], plan, cmd.command_id,
+                                               direction=direction)
+            pace(self.time_scale, seconds)
+            total += seconds
+            shas.append(self.blobs.put(scan_to_bytes(hm, {
+                "command_id": cmd.command_id, "requested_region": p["region"]})))
+        return ev.ScanAcquired(command_id=cmd.command_id, region=p["region"], scan_sha256=shas[0],
+                               reverse_scan_sha256=shas[1] if len(shas) > 1 else None,
                                shape=(int(hm.height.shape[0]), int(hm.height.shape[1])),
-                               duration_s=round(seconds, 3), provenance=prov)
+                               duration_s=round(total, 3), provenance=prov)

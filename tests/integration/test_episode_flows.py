@@ -48,7 +48,7 @@ def test_two_face_scope_looks_scans_reorients_looks_scans_and_passes(cell: InPro
     regions = {e.requirement: e.region for e in of_type(ep, ev.EvidenceAdmitted)}
     assert regions["H5-DEPTH"] == "face_B" and regions["H1-DIA"] == "face_A"
     report = replay(cell.container.service.context(ep.state.order.specification), ep.events,
-                    cell.container.service.load_scan)
+                    cell.container.service.load_scans)
     assert report.divergences == () and report.decisions_checked > 30
 
 
@@ -120,7 +120,7 @@ def test_replay_reports_a_decision_that_was_altered(sqlite_cell: InProcessCell) 
     i = next(k for k, e in enumerate(events) if isinstance(e, ev.EvidenceAdmitted))
     events[i] = events[i].model_copy(update={"value_mm": events[i].value_mm + 0.01})
     report = replay(sqlite_cell.container.service.context(ep.state.order.specification),
-                    events, sqlite_cell.container.service.load_scan)
+                    events, sqlite_cell.container.service.load_scans)
     first = report.divergences[0]
     assert first.input_type == "ScanAcquired" and "EvidenceAdmitted.value_mm" in first.message
     # the altered value also reached the recorded conformance decision, which is reported too

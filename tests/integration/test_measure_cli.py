@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import numpy as np
@@ -24,13 +25,26 @@ def test_measuring_a_stored_scan_offline_reproduces_the_admitted_values(tmp_path
         scan.write_bytes(cell.container.blobs.get(admitted[0].scan_sha256))
     finally:
         cell.close()
-    out = CliRunner().invoke(cli, ["measure", str(scan), str(SPECS / "cube-l1.yaml"), "face_B"])
+    spec = str(SPECS / "cube-l1.yaml")
+    out = CliRunner().invoke(cli, ["measure", "--spec", spec, "--scan", str(scan)])
     assert out.exit_code == 0, out.output
     lines = {ln.split()[0]: ln for ln in out.output.splitlines() if ln.strip()}
     for e in admitted:
         assert f"{e.value_mm:.4f}" in lines[e.requirement] and "ADMITTED" in lines[e.requirement]
-    bad = CliRunner().invoke(cli, ["measure", str(scan), str(SPECS / "cube-l1.yaml"), "face_Q"])
+    js = CliRunner().invoke(cli, ["measure", "--spec", spec, "--scan", str(scan), "--json",
+                                  "--requirement", "H5-DEPTH"])
+    assert js.exit_code == 0, js.output
+    doc = json.loads(js.output)
+    [depth] = doc["measurements"]
+    recorded = next(e for e in admitted if e.requirement == "H5-DEPTH")
+    assert depth["value_mm"] == recorded.value_mm and depth["admissible"] is True
+    assert doc["region"] == "face_B" and depth["failures"] == []
+    bad = CliRunner().invoke(cli, ["measure", "--spec", spec, "--scan", str(scan),
+                                   "--region", "face_Q"])
     assert bad.exit_code != 0 and "unknown region" in bad.output
+    wrong = CliRunner().invoke(cli, ["measure", "--spec", spec, "--scan", str(scan),
+                                     "--requirement", "H1-DIA"])
+    assert wrong.exit_code != 0 and "not requirements on face_B: H1-DIA" in wrong.output
 
     ply = tmp_path / "scan.ply"
     out = CliRunner().invoke(cli, ["export-scan", str(scan), str(ply)])

@@ -143,3 +143,14 @@ def test_fixes_that_cannot_be_applied_are_infeasible() -> None:
     with pytest.raises(AcquisitionInfeasible) as raised:
         apply_fix(plan_scan(FACE, -0.1, 0.1), AcquisitionFix("widen_patch", patch_grow_mm=19.0))
     assert raised.value.reason == "PATCH_EXCEEDS_FOV"
+
+
+def test_the_second_direction_fix_plans_a_reverse_sweep_to_fuse() -> None:
+    from app.domain.acquisition import AcquisitionFix, apply_fix, needs_two_directions
+
+    plan = plan_scan(FACE, -6.1, 0.1)
+    assert plan.directions == 1
+    revised = apply_fix(plan, AcquisitionFix("second_direction"))
+    assert revised.directions == 2 and revised.attempt == plan.attempt + 1
+    # a 6 mm deep Ø5 hole shadows more than half its floor at 20° triangulation; Ø8 does not
+    assert needs_two_directions(8.0, 5.0) and not needs_two_directions(6.0, 8.0)

@@ -12,10 +12,14 @@ from app.domain.acquisition import AcquisitionPlan, plan_scan
 from app.domain.metrology.model import RegionGeometry
 from app.domain.metrology.scan import HeightMap, ReturnCode
 from app.sim.profiler import (
+    CounterboreAsBuilt,
+    DentAsBuilt,
     FaceAsBuilt,
+    GrooveAsBuilt,
     HoleAsBuilt,
     Placement,
     ProfilerModel,
+    StepAsBuilt,
     simulate_scan,
 )
 
@@ -172,3 +176,151 @@ def test_patch_shrink_cuts_the_far_ends() -> None:
 def test_plan_and_profiler_must_agree_on_the_pitch() -> None:
     with pytest.raises(ValueError, match="pitch"):
         _scan(model=replace(IDEAL, pitch_u_mm=0.05))
+
+
+def _shadow_span(scan: HeightMap, hole: HoleAsBuilt) -> tuple[float, float]:
+    col = _pixel(scan, hole.center_u_mm, 0.0)[1]
+    v = scan.v_coords()
+    in_hole = np.abs(v - hole.center_v_mm) < 0.5 * hole.diameter_mm
+    shadow = v[in_hole & (scan.code[:, col] == ReturnCode.NO_RETURN)]
+    return float(shadow.min()), float(shadow.max())
+
+
+def test_reverse_sweep_moves_the_shadow_to_the_other_wall() -> None:
+    # Ø6 × 3 blind hole, 0.35 rad: a 3 tan(0.35) = 1.095 mm band next to the leading wall.
+    band = 3.0 * math.tan(0.35)
+    low, high = BLIND.center_v_mm - 3.0, BLIND.center_v_mm + 3.0
+    forward = _shadow_span(_scan(), BLIND)
+    backward = _shadow_span(_scan(direction=-1), BLIND)
+    assert forward == pytest.approx((high - band, high), abs=0.03)
+    assert backward == pytest.approx((low, low + band), abs=0.03)
+
+
+def test_step_tread_is_exact_and_shadowed_only_when_sweeping_toward_the_riser() -> None:
+    # Tread 0.8 mm below the host for v > 12: sweeping +v the camera looks away from the
+    # riser; sweeping -v it looks across it and loses 0.8 tan(0.35) = 0.292 mm of tread.
+    face = FaceAsBuilt("f", 20.0, 20.0, (), steps=(StepAsBuilt("S", "v", 12.0, 0.8),))
+    plan = _plan(-0.9, 0.1)
+    for direction, shadow in ((1, 0.0), (-1, 0.8 * math.tan(0.35))):
+        scan = _scan(face=face, plan=plan, direction=direction)
+        v = scan.v_coords()
+        col = _pixel(scan, 6.0, 0.0)[1]
+        column, heights = scan.code[:, col], scan.height[:, col]
+        on_face = (v >= 0.0) & (v <= 20.0)
+        tread = on_face & (v > 12.0)
+        np.testing.assert_array_equal(heights[on_face & ~tread], 0.0)
+        lost = tread & (column == ReturnCode.NO_RETURN)
+        np.testing.assert_array_equal(heights[tread & ~lost], -0.8)
+        width = float(v[lost].max() - 12.0) if lost.any() else 0.0
+        assert width == pytest.approx(shadow, abs=0.03)
+
+
+def test_counterbore_seat_and_eccentric_inner_bore_are_exact() -> None:
+    bore = CounterboreAsBuilt(
+        "CB", 10.0, 10.0, 8.0, 1.0, 4.0, 2.5, inner_offset_u_mm=0.3, inner_offset_v_mm=0.0
+    )
+    face = FaceAsBuilt("f", 20.0, 20.0, (), counterbores=(bore,))
+    scan = _scan(face=face, plan=_plan(-2.6, 0.1))
+    u, v = scan.u_coords(), scan.v_coords()
+    r_outer = np.hypot(u[None, :] - 10.0, v[:, None] - 10.0)
+    r_inner = np.hypot(u[None, :] - 10.3, v[:, None] - 10.0)
+    valid = scan.code == ReturnCode.VALID
+    expected = np.where(r_outer < 4.0, np.where(r_inner < 2.0, -2.5, -1.0), 0.0)
+    on_face = ((u >= 0.0) & (u <= 20.0))[None, :] & ((v >= 0.0) & (v <= 20.0))[:, None]
+    np.testing.assert_array_equal(scan.height[valid & on_face], expected[valid & on_face])
+    # Shadows only ever hide floor: every pixel of the seat ring and inner floor band far from
+    # the +v walls returns.
+    assert valid[(r_outer < 3.9) & (r_inner > 2.1) & (v[:, None] < 10.0)].all()
+    assert valid[(r_inner < 1.9) & (v[:, None] < 10.0)].all()
+
+
+def test_groove_footprint_under_yaw_and_its_tilted_floor_are_exact() -> None:
+    groove = GrooveAsBuilt("G", 10.0, 9.0, 12.0, 3.0, 0.5, 30.0, floor_tilt_mm=0.06)
+    face = FaceAsBuilt("f", 20.0, 20.0, (), grooves=(groove,))
+    placement = Placement(du_mm=0.2, dv_mm=-0.1, yaw_rad=math.radians(1.0))
+    scan = _scan(face=face, placement=placement, plan=_plan(-0.6, 0.1))
+    # Scan → part frame: rotate back about the moved face centre (10.2, 9.9).
+    yaw = math.radians(1.0)
+    du = scan.u_coords()[None, :] - 10.2
+    dv = scan.v_coords()[:, None] - 9.9
+    a = math.cos(yaw) * du + math.sin(yaw) * dv + 10.0
+    b = -math.sin(yaw) * du + math.cos(yaw) * dv + 10.0
+    c, s = math.cos(math.radians(30.0)), math.sin(math.radians(30.0))
+    along = c * (a - 10.0) + s * (b - 9.0)
+    across = -s * (a - 10.0) + c * (b - 9.0)
+    inside = (np.abs(along) < 6.0) & (np.abs(across) < 1.5)
+    valid = scan.code == ReturnCode.VALID
+    recessed = valid & (scan.height < -0.25)
+    np.testing.assert_array_equal(recessed, inside & valid)
+    floor = -0.5 + 0.06 * along / 12.0
+    np.testing.assert_allclose(scan.height[recessed], floor[recessed], atol=1e-12)
+
+
+def test_dent_is_a_spherical_cap_of_the_stated_radius_and_depth() -> None:
+    dent = DentAsBuilt(6.0, 14.0, 1.5, 0.05)
+    face = FaceAsBuilt("f", 20.0, 20.0, (), dents=(dent,))
+    scan = _scan(face=face, plan=_plan(-0.1, 0.1))
+    r, c = _pixel(scan, 6.0, 14.0)
+    assert scan.height[r, c] == pytest.approx(-0.05, abs=1e-12)
+    sphere = (1.5**2 + 0.05**2) / (2 * 0.05)
+    r, c = _pixel(scan, 6.75, 14.0)
+    assert scan.height[r, c] == pytest.approx(-(math.sqrt(sphere**2 - 0.75**2) - sphere + 0.05))
+    rho = np.hypot(scan.u_coords()[None, :] - 6.0, scan.v_coords()[:, None] - 14.0)
+    assert np.all(scan.height[(rho >= 1.5) & (rho < 3.0)] == 0.0)
+    assert np.all(scan.height[rho < 1.45] < 0.0)
+
+
+def test_profile_timing_and_the_robot_pose_log() -> None:
+    plan = _plan()
+    forward = _scan(model=replace(IDEAL, encoder_noise_mm=0.0))
+    lead_s = plan.lead_mm / plan.v_s_mm_s
+    assert forward.row_time_s is not None and forward.pose_time_s is not None
+    np.testing.assert_allclose(np.diff(forward.row_time_s), 1.0 / plan.f_s_hz)
+    assert forward.row_time_s[0] == pytest.approx(lead_s)
+    np.testing.assert_allclose(np.diff(forward.pose_time_s), 1.0 / 250.0)
+    assert forward.pose_time_s[-1] >= forward.row_time_s[-1] + lead_s
+    # Without jitter the logged pose is the commanded line through the rows.
+    expected = forward.meta.origin_v_mm + plan.v_s_mm_s * (forward.pose_time_s - lead_s)
+    np.testing.assert_allclose(forward.pose_v_mm, expected, atol=1e-9)
+    backward = _scan(direction=-1)
+    assert backward.meta.direction == -1 and backward.row_time_s is not None
+    np.testing.assert_allclose(backward.row_time_s, forward.row_time_s[::-1])
+    noisy = _scan(model=replace(IDEAL, encoder_noise_mm=0.005))
+    assert noisy.pose_v_mm is not None
+    assert np.std(noisy.pose_v_mm - expected) == pytest.approx(0.005, rel=0.3)
+
+
+def test_the_pose_log_is_drawn_last_so_a_steady_sweep_does_not_depend_on_it() -> None:
+    model = ProfilerModel()
+    quiet = _scan(model=replace(model, encoder_noise_mm=0.0), seed=4)
+    logged = _scan(model=model, seed=4)
+    assert quiet.height.tobytes() == logged.height.tobytes()
+    np.testing.assert_array_equal(quiet.code, logged.code)
+
+
+def test_jittered_scans_repeat_exactly_from_the_same_generator_state() -> None:
+    model = ProfilerModel(sweep_jitter=0.05)
+    first, second = _scan(model=model, seed=5), _scan(model=model, seed=5)
+    assert first.height.tobytes() == second.height.tobytes()
+    for name in ("row_time_s", "pose_time_s", "pose_v_mm"):
+        np.testing.assert_array_equal(getattr(first, name), getattr(second, name))
+    other = _scan(model=model, seed=6)
+    assert other.pose_v_mm is not None and first.pose_v_mm is not None
+    assert not np.array_equal(first.pose_v_mm, other.pose_v_mm)
+
+
+def test_infeasible_settings_are_rejected() -> None:
+    with pytest.raises(ValueError, match="direction"):
+        _scan(direction=0)
+    with pytest.raises(ValueError, match="f_max"):
+        _scan(plan=replace(_plan(), f_s_hz=9000.0, v_s_mm_s=225.0))
+    with pytest.raises(ValueError, match="eq. 15"):
+        _scan(plan=replace(_plan(), v_s_mm_s=50.0))
+    with pytest.raises(ValueError, match="field of view"):
+        _scan(plan=replace(_plan(), patch_u_mm=(-1.0, 80.5)))
+    with pytest.raises(ValueError, match="sweep_jitter"):
+        _scan(model=replace(IDEAL, sweep_jitter=0.5))
+    with pytest.raises(ValueError, match="dent too steep"):
+        _scan(face=FaceAsBuilt("f", 20.0, 20.0, (), dents=(DentAsBuilt(5.0, 5.0, 1.0, 0.8),)))
+    with pytest.raises(ValueError, match="inside and below"):
+        CounterboreAsBuilt("CB", 5.0, 5.0, 6.0, 1.0, 4.0, 0.5)

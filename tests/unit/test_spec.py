@@ -97,3 +97,72 @@ def test_duplicate_identifiers_and_unknown_slots_are_rejected() -> None:
 def test_a_document_that_is_not_a_mapping_is_rejected() -> None:
     with pytest.raises(SpecificationInvalid, match="mapping"):
         parse_specification(["not", "a", "spec"])  # type: ignore[arg-type]
+
+
+def test_the_validation_cube_with_every_feature_type_validates() -> None:
+    spec = parse_specification(spec_document("validation-cube"))
+    types = {f.type for f in spec.features}
+    assert types == {"hole", "counterbore", "groove", "step"}
+    chars = {r.characteristic for r in spec.requirements}
+    assert {"consistency", "spacing", "coaxiality", "parallelism", "step_height",
+            "defect_depth"} <= chars
+
+
+def _feature(doc: dict, fid: str) -> dict:
+    return next(f for f in doc["features"] if f["id"] == fid)
+
+
+def _requirement(doc: dict, rid: str) -> tuple[int, dict]:
+    return next((i, r) for i, r in enumerate(doc["requirements"]) if r["id"] == rid)
+
+
+def test_feature_type_fields_and_nesting_are_checked() -> None:
+    doc = spec_document("validation-cube")
+    _feature(doc, "CB1")["diameter_mm"] = 12           # inner wider than the seat
+    del _feature(doc, "G1")["width_mm"]
+    _feature(doc, "G2")["center_v_mm"] = 38           # an inclined groove that sticks out
+    errs = errors_of(doc)
+    assert ("features[0].diameter_mm", "CB1") in [(p, i) for p, i, _ in errs]
+    assert ("features[2].width_mm", "G1", "a groove needs width_mm") in errs
+    assert any(p == "features[3]" and "does not fit" in m for p, _, m in errs)
+
+
+def test_characteristics_must_fit_their_feature_type() -> None:
+    doc = spec_document("validation-cube")
+    i, r = _requirement(doc, "H6-DIA")
+    r["characteristic"] = "groove_length"
+    j, q = _requirement(doc, "CB2-SEAT")
+    q["characteristic"] = "inner_depth"                 # CB2's inner bore is through
+    errs = errors_of(doc)
+    assert any(p == f"requirements[{i}].characteristic" and "does not apply to hole" in m
+               for p, _, m in errs)
+    assert any(p == f"requirements[{j}].characteristic" and "through counterbore" in m
+               for p, _, m in errs)
+
+
+def test_relations_name_two_like_measured_requirements() -> None:
+    doc = spec_document("validation-cube")
+    i, cons = _requirement(doc, "CB-CONS")
+    cons["relates"] = ["CB1-SEAT", "CB1-OD"]
+    j, sp = _requirement(doc, "D-SPACING")
+    sp["relates"] = ["D1-POS", "H6-DIA"]
+    k, _ = _requirement(doc, "E-DENT")
+    doc["requirements"].append({"id": "X-REL", "characteristic": "consistency",
+                                "relates": ["NOPE", "D1-DIA"], "upper_limit_mm": 0.1})
+    errs = errors_of(doc)
+    assert any(p == f"requirements[{i}].relates" and "like characteristics" in m
+               for p, _, m in errs)
+    assert any(p == f"requirements[{j}].relates" and "one region" in m for p, _, m in errs)
+    n = len(doc["requirements"]) - 1
+    assert (f"requirements[{n}].relates[0]", "NOPE", "unknown requirement 'NOPE'") in errs
+
+
+def test_a_relation_brings_its_constituents_into_scope() -> None:
+    from app.domain.scope import expand
+    from app.domain.spec import SpecIndex
+
+    doc = spec_document("validation-cube")
+    doc["concepts"].append({"id": "spacing_only", "kind": "group", "name": "hole spacing",
+                            "requirements": ["D-SPACING"]})
+    via = expand(SpecIndex(parse_specification(doc)), ["spacing_only"])
+    assert list(via) == ["D1-POS", "D2-POS", "D-SPACING"]

@@ -8,7 +8,7 @@ Replaying the same inputs therefore reproduces the same decisions: that is the a
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from typing import Any
 
 from app.domain.episode import events as ev
@@ -30,9 +30,14 @@ def _pending(state: EpisodeState, e: ev.Event) -> dict[str, Any] | None:
 
 
 def decide(
-    ctx: EpisodeContext, state: EpisodeState, incoming: ev.Event, scan: HeightMap | None = None
+    ctx: EpisodeContext, state: EpisodeState, incoming: ev.Event,
+    scans: Sequence[HeightMap] = ()
 ) -> Decision:
-    """Decide the consequences of one input. `scan` is the height map a ScanAcquired names."""
+    """Decide the consequences of one input.
+
+    `scans` are the height maps a ScanAcquired names (its forward sweep, then the reverse one if
+    the plan had two directions); no other input needs any.
+    """
     if not incoming.is_input:
         raise ValueError(f"{incoming.type_name()} is a decision, not an input")
     before = state
@@ -54,7 +59,7 @@ def decide(
         return Decision((), ())  # stale or duplicate outcome: recorded, but decides nothing
     b.state = evolve(b.state, incoming)
     handler = _INPUT_HANDLERS[type(incoming)]
-    handler(b, incoming, payload, scan)
+    handler(b, incoming, payload, scans)
     return Decision(tuple(b.events), tuple(b.commands))
 
 
@@ -130,12 +135,13 @@ def _on_matched(b: Steps, e: ev.RegionsMatched, payload: dict, scan: object) -> 
         b.run_gate()
 
 
-def _on_scan(b: Steps, e: ev.ScanAcquired, payload: dict, scan: HeightMap | None) -> None:
-    if scan is None:
-        raise MissingScan(f"ScanAcquired {e.command_id} needs its height map {e.scan_sha256}")
-    if b.state.configuration != payload["configuration"]:
-        return  # the configuration changed while scanning: the record cannot be trusted
-    b.measure(e, payload, scan)
+def _on_scan(b: Steps, e: ev.ScanAcquired, payload: dict,
+             scans: Sequence[HeightMap]) -> None:
+    expected = 1 + (e.reverse_scan_sha256 is not None)
+    if len(scans) != expected:
+        raise MissingScan(f"ScanAcquired {e.command_id} needs {expected} height map(s), "
+                          f"got {len(scans)}")
+    b.measure(e, payload, scans)   # evidence cites the snapshot the Scan was dispatched under
 
 
 def _on_reoriented(b: Steps, e: ev.Event, payload: dict, scan: object) -> None:

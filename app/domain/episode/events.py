@@ -84,6 +84,7 @@ class ScanAcquired(_Outcome):
     region: str
     scan_sha256: str
     shape: tuple[int, int]
+    reverse_scan_sha256: str | None = None     # the reverse sweep of a two-direction plan
 
 
 class ReorientCompleted(_Outcome):
@@ -196,6 +197,13 @@ class EvidenceRejected(Event):
     details: dict[str, float | None]
 
 
+class RelationEvaluated(Event):
+    requirement: str
+    value_mm: float | None
+    constituents: list[str]
+    failures: list[str]
+
+
 class ScanDiagnosed(Event):
     scan_command_id: str
     region: str
@@ -251,6 +259,7 @@ EVENT_TYPES: dict[str, type[Event]] = {
         ReorientVerified,
         ReorientUnverified,
         EvidenceAdmitted,
+        RelationEvaluated,
         EvidenceRejected,
         ScanDiagnosed,
         ConformanceEvaluated,

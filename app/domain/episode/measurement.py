@@ -4,28 +4,54 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping, Sequence
-from dataclasses import asdict
+from dataclasses import asdict, replace
 from typing import Any
 
-from app.domain.acquisition import AcquisitionFix, AcquisitionPlan, ZWindow, plan_scan
+from app.domain.acquisition import (
+    AcquisitionFix,
+    AcquisitionPlan,
+    ZWindow,
+    needs_two_directions,
+    plan_scan,
+)
+from app.domain.metrology.fusion import fuse_opposite
+from app.domain.metrology.measure import measure_region
 from app.domain.metrology.model import (
     AdmissibilityParams,
+    CounterboreGeometry,
+    GrooveGeometry,
     HoleGeometry,
     MeasurementTask,
     RegionGeometry,
+    RegionMeasurement,
+    StepGeometry,
 )
-from app.domain.spec import SpecIndex
+from app.domain.metrology.scan import HeightMap
+from app.domain.metrology.sweep import synchronize_sweep
+from app.domain.spec import Feature, SpecIndex
+
+
+def _f(value: float | None) -> float:
+    assert value is not None, "validated specifications define every field their type needs"
+    return value
 
 
 def region_geometry(index: SpecIndex, region_id: str) -> RegionGeometry:
-    """The nominal geometry of a region, with every designed hole on it."""
+    """The nominal geometry of a region: every designed feature on it, by type."""
     reg = index.regions[region_id]
-    holes = tuple(
-        HoleGeometry(f.id, f.center_u_mm, f.center_v_mm, f.diameter_mm, f.depth_mm)
-        for f in index.spec.features
-        if f.region == region_id and f.type == "hole"
-    )
-    return RegionGeometry(region_id, reg.size_u_mm, reg.size_v_mm, holes)
+    on = [f for f in index.spec.features if f.region == region_id]
+    holes = tuple(HoleGeometry(f.id, _f(f.center_u_mm), _f(f.center_v_mm), _f(f.diameter_mm),
+                               f.depth_mm) for f in on if f.type == "hole")
+    bores = tuple(CounterboreGeometry(
+        f.id, _f(f.center_u_mm), _f(f.center_v_mm), _f(f.outer_diameter_mm),
+        _f(f.seat_depth_mm), _f(f.diameter_mm), f.depth_mm) for f in on if f.type == "counterbore")
+    grooves = tuple(GrooveGeometry(
+        f.id, _f(f.center_u_mm), _f(f.center_v_mm), _f(f.length_mm), _f(f.width_mm),
+        _f(f.depth_mm), f.angle_deg) for f in on if f.type == "groove")
+    steps = tuple(StepGeometry(f.id, f.axis or "u", _f(f.boundary_mm), _f(f.height_mm))
+                  for f in on if f.type == "step")
+    return RegionGeometry(region_id, reg.size_u_mm, reg.size_v_mm, holes,
+                          counterbores=bores, grooves=grooves, steps=steps)
 
 
 def tasks(index: SpecIndex, requirement_ids: Sequence[str]) -> tuple[MeasurementTask, ...]:
@@ -38,12 +64,37 @@ def tasks(index: SpecIndex, requirement_ids: Sequence[str]) -> tuple[Measurement
     out = []
     for rid in requirement_ids:
         r = index.requirements[rid]
+        if r.relates:
+            continue             # relations are evaluated from admitted records, not scans
         roles = tuple(_ROLE[(datums[d].primitive, datums[d].edge)] for d in r.datums) or ("A",)
-        out.append(MeasurementTask(rid, r.characteristic, r.feature, roles))
+        out.append(MeasurementTask(rid, r.characteristic, r.feature, roles))  # type: ignore[arg-type]
     return tuple(out)
 
 
 _ROLE = {("plane", None): "A", ("edge", "v_min"): "B", ("edge", "u_min"): "C"}
+
+
+def register(scans: Sequence[HeightMap], *, pose_sync: bool = True) -> HeightMap:
+    """One registered height map from the sweeps of one acquisition.
+
+    Each sweep is first placed at the robot's timestamped poses (when it carries them and
+    `pose_sync` is on), then two opposite sweeps are fused into one map.
+    """
+    if not 1 <= len(scans) <= 2:
+        raise ValueError(f"an acquisition has one or two sweeps, not {len(scans)}")
+    maps = [synchronize_sweep(m) if pose_sync and m.pose_v_mm is not None else m for m in scans]
+    if len(maps) == 1:
+        return maps[0]
+    forward, backward = sorted(maps, key=lambda m: -m.meta.direction)
+    return fuse_opposite(forward, backward)
+
+
+def measure_scan(index: SpecIndex, scans: Sequence[HeightMap], region_id: str,
+                 requirement_ids: Sequence[str], *, pose_sync: bool = True) -> RegionMeasurement:
+    """The one measurement path for episodes, offline measurement and recertification."""
+    return measure_region(register(scans, pose_sync=pose_sync),
+                          region_geometry(index, region_id), tasks(index, requirement_ids),
+                          admissibility(index))
 
 
 def admissibility(index: SpecIndex) -> AdmissibilityParams:
@@ -58,15 +109,39 @@ def admissibility(index: SpecIndex) -> AdmissibilityParams:
     )
 
 
+_LEVEL_MARGIN_MM = 0.1
+
+
+def _level_needed(feature: Feature, characteristic: str) -> float:
+    """How far below the host (mm, nominal) a characteristic needs valid returns."""
+    if feature.type == "hole":
+        return _f(feature.depth_mm) if characteristic == "depth" else 0.0
+    if feature.type == "counterbore":
+        if characteristic == "inner_depth":
+            return _f(feature.depth_mm)
+        return 0.0 if characteristic in ("outer_diameter", "true_position") else \
+            _f(feature.seat_depth_mm)
+    if feature.type == "groove":
+        return _f(feature.depth_mm)
+    return _f(feature.height_mm)          # a step: both treads
+
+
 def z_envelope(index: SpecIndex, requirement_ids: Sequence[str]) -> tuple[float, float]:
-    """Allowed feature envelope [D-, D+] in region-frame w, enlarged by each tolerance (eq. 14)."""
+    """Allowed feature envelope [D-, D+] in region-frame w, enlarged by each tolerance (eq. 14).
+
+    Every level a requirement must observe (host, seat, floor, lower tread) is inside, widened
+    by the requirement's tolerance so that a nonconforming feature is not clipped.
+    """
     lo, hi = -0.1, 0.1
     for rid in requirement_ids:
         r = index.requirements[rid]
-        if r.characteristic == "depth" and r.nominal_mm is not None and r.tolerance_mm:
-            lo = min(lo, -(r.nominal_mm + r.tolerance_mm))
-        if r.characteristic == "flatness" and r.upper_limit_mm:
-            lo, hi = min(lo, -r.upper_limit_mm), max(hi, r.upper_limit_mm)
+        tol = r.tolerance_mm or r.upper_limit_mm or 0.0
+        if r.feature is not None:
+            level = _level_needed(index.features[r.feature], r.characteristic)
+            if level > 0:
+                lo = min(lo, -(level + max(tol, _LEVEL_MARGIN_MM)))
+        elif r.characteristic in ("flatness", "defect_depth"):
+            lo, hi = min(lo, -tol), max(hi, tol if r.characteristic == "flatness" else hi)
     return lo, hi
 
 
@@ -76,13 +151,32 @@ def initial_plan(
     """Acquisition plan before motion: Z window (eq. 14), scan speed (eq. 15), lateral patch."""
     lo, hi = z_envelope(index, requirement_ids)
     a = index.spec.admissibility
-    return plan_scan(
-        region_geometry(index, region_id),
-        lo,
-        hi,
-        margin_z_mm=a.z_margin_mm,
-        patch_margin_mm=a.patch_margin_mm,
-    )
+    plan = plan_scan(region_geometry(index, region_id), lo, hi, margin_z_mm=a.z_margin_mm,
+                     patch_margin_mm=a.patch_margin_mm)
+    deep = any(needs_two_directions(level, width) for level, width in
+               _recesses(index, requirement_ids))
+    return replace(plan, directions=2) if deep else plan
+
+
+def _recesses(index: SpecIndex, requirement_ids: Sequence[str]) -> list[tuple[float, float]]:
+    """(level below host, width) of every recess a requirement must see the bottom of."""
+    out = []
+    for rid in requirement_ids:
+        r = index.requirements[rid]
+        if r.feature is None:
+            continue
+        f = index.features[r.feature]
+        level = _level_needed(f, r.characteristic)
+        if level <= 0 or f.type == "step":
+            continue
+        if f.type == "groove":
+            width = _f(f.width_mm)
+        elif f.type == "counterbore" and r.characteristic != "inner_depth":
+            width = _f(f.outer_diameter_mm)
+        else:
+            width = _f(f.diameter_mm)
+        out.append((level, width))
+    return out
 
 
 def plan_to_dict(plan: AcquisitionPlan) -> dict[str, Any]:

@@ -61,7 +61,8 @@ def same(a: Any, b: Any, path: str = "") -> str | None:
 
 
 def replay(
-    ctx: EpisodeContext, recorded: Sequence[ev.Event], load_scan: Callable[[str], HeightMap]
+    ctx: EpisodeContext, recorded: Sequence[ev.Event],
+    load_scans: Callable[[ev.ScanAcquired], Sequence[HeightMap]]
 ) -> ReplayReport:
     """Fold the recorded events; at every input, decide again and compare with what followed."""
     state = EpisodeState()
@@ -82,8 +83,8 @@ def replay(
             j += 1
         followed = recorded[i + 1 : j]
         inputs += 1
-        scan = load_scan(e.scan_sha256) if isinstance(e, ev.ScanAcquired) else None
-        decided: Decision = decide(ctx, state, e, scan)
+        scans = load_scans(e) if isinstance(e, ev.ScanAcquired) else ()
+        decided: Decision = decide(ctx, state, e, scans)
         checked += len(followed)
         _compare(i + 1, e, decided.events, followed, divergences)
         state = evolve(state, e)

@@ -46,7 +46,8 @@ class DispatchRejected(ValueError):
 
 
 def _needed_regions(index: SpecIndex, missing: tuple[str, ...]) -> list[str]:
-    return list(dict.fromkeys(index.requirements[r].region for r in missing))
+    regions = (index.requirements[r].region for r in missing)
+    return list(dict.fromkeys(r for r in regions if r is not None))
 
 
 def skill_path(
@@ -83,6 +84,9 @@ def route(index: SpecIndex, state: EpisodeState) -> NextAction:
     if x is None:
         return NextAction("UNRESOLVED", reason="no accepted configuration")
     needed = _needed_regions(index, missing)
+    if not needed:
+        return NextAction("UNRESOLVED", reason="relations in scope could not be formed from "
+                          f"their admitted constituents: {', '.join(missing)}")
     for region in needed:
         if region in index.scannable(x) and (x, region) not in state.access_blocked:
             reqs = tuple(r for r in missing if index.requirements[r].region == region)

@@ -55,6 +55,7 @@ class EpisodeState:
     rejected_attempts: int = 0
     last_diagnosis: Mapping[str, Any] = field(default_factory=_empty)  # d_t
     access_blocked: frozenset[tuple[str, str]] = frozenset()
+    relations_failed: frozenset[str] = frozenset()
     grounding_attempts: int = 0
     reorients_used: int = 0
     reacquires_used: Mapping[str, int] = field(default_factory=_empty)
@@ -180,9 +181,16 @@ def _verified(s: EpisodeState, e: ev.ReorientVerified | ev.ReorientUnverified) -
 def _admitted(s: EpisodeState, e: ev.EvidenceAdmitted) -> EpisodeState:
     if e.requirement in s.evidence:
         return s
-    rec = EvidenceRecord(
-        e.requirement, e.value_mm, e.region, e.slot, e.configuration, e.scan_command_id
-    )
+    cu, cv = e.details.get("center_u_mm"), e.details.get("center_v_mm")
+    rec = EvidenceRecord(e.requirement, e.value_mm, e.region, e.slot, e.configuration,
+                         e.scan_command_id, None if cu is None or cv is None else (cu, cv))
+    return replace(s, evidence=_frozen({**s.evidence, e.requirement: rec}))
+
+
+def _related(s: EpisodeState, e: ev.RelationEvaluated) -> EpisodeState:
+    if e.value_mm is None or e.failures or e.requirement in s.evidence:
+        return replace(s, relations_failed=s.relations_failed | {e.requirement})
+    rec = EvidenceRecord(e.requirement, e.value_mm, "", "", "", "relation")
     return replace(s, evidence=_frozen({**s.evidence, e.requirement: rec}))
 
 
@@ -238,6 +246,7 @@ _HANDLERS: dict[type, Any] = {
     ev.ReorientVerified: _verified,
     ev.ReorientUnverified: _verified,
     ev.EvidenceAdmitted: _admitted,
+    ev.RelationEvaluated: _related,
     ev.EvidenceRejected: _rejected,
     ev.ScanDiagnosed: _diagnosed,
     ev.ScopeGrounded: _scoped,

@@ -6,6 +6,7 @@ every later step sees the consequences of the earlier ones exactly as a fold of 
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import cached_property
 from typing import Any
@@ -16,20 +17,18 @@ from app.domain.correspondence import compile_look_set, gate
 from app.domain.episode import events as ev
 from app.domain.episode.commands import Command
 from app.domain.episode.measurement import (
-    admissibility,
     finite,
     fix_to_dict,
     initial_plan,
+    measure_scan,
     plan_from_dict,
     plan_to_dict,
-    region_geometry,
-    tasks,
 )
 from app.domain.episode.route import NextAction, dispatch, propose, route
 from app.domain.episode.state import EpisodeState, evolve
 from app.domain.metrology.diagnosis import diagnose
-from app.domain.metrology.measure import measure_region
 from app.domain.metrology.scan import HeightMap
+from app.domain.relations import evaluate_relation
 from app.domain.spec import Specification, SpecIndex
 
 SORT_BIN = {"PASS": "pass", "NO-PASS": "no_pass", "UNRESOLVED": "review"}
@@ -219,10 +218,10 @@ class Steps:
 
     def advance(self) -> None:
         """Route (eq. 9) and carry out the requested action."""
-        s = self.state
-        if s.outcome is not None:
+        if self.state.outcome is not None:
             return
-        request = route(self.ix, s)
+        self.relate()
+        request = route(self.ix, self.state)
         if request.action == "FINISH":
             self.finish()
         elif request.action == "UNRESOLVED":
@@ -231,6 +230,19 @@ class Steps:
             self.scan(request)
         else:
             self.reorient(request)
+
+    def relate(self) -> None:
+        """Form every relation in scope whose constituents are now admitted (once each)."""
+        s = self.state
+        for rid in s.scope:
+            req = self.ix.requirements[rid]
+            if not req.relates or rid in s.evidence or rid in s.relations_failed:
+                continue
+            value = evaluate_relation(req, s.evidence)
+            if value is not None:
+                self.emit(ev.RelationEvaluated(
+                    requirement=rid, value_mm=value.value_mm,
+                    constituents=list(value.constituents), failures=list(value.failures)))
 
     def scan(self, request: NextAction) -> None:
         """Dispatch a SCAN of a verified region with its acquisition plan (eq. 14-15)."""
@@ -294,14 +306,14 @@ class Steps:
         )
         self.sort(outcome)
 
-    def measure(self, e: ev.ScanAcquired, payload: dict[str, Any], scan: HeightMap) -> None:
+    def measure(self, e: ev.ScanAcquired, payload: dict[str, Any],
+                scans: Sequence[HeightMap]) -> None:
         """Measure a scan (eq. 16-21), record evidence and the diagnosis, then recover or go on."""
         s = self.state
         region = payload["region"]
         todo = [r for r in payload["requirements"] if r not in s.evidence]
-        result = measure_region(
-            scan, region_geometry(self.ix, region), tasks(self.ix, todo), admissibility(self.ix)
-        )
+        plan = plan_from_dict(payload["plan"])
+        result = measure_scan(self.ix, scans, region, todo, pose_sync=plan.pose_sync)
         for m in result.measurements:
             details = finite(m.details)
             if m.admissible and m.value_mm is not None:
@@ -349,7 +361,7 @@ class Steps:
         if dx.kind == "REACQUIRE" and dx.fix is not None:
             remaining = [r for r in todo if r not in self.state.evidence]
             try:
-                plan = apply_fix(plan_from_dict(payload["plan"]), dx.fix)
+                plan = apply_fix(plan, dx.fix)
             except AcquisitionInfeasible as exc:
                 self.unresolve(f"the fix for {region} is not feasible: {exc}")
                 return

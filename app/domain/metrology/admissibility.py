@@ -15,7 +15,9 @@ from app.domain.metrology.fit import PlaneCoefficients
 from app.domain.metrology.model import AdmissibilityParams, RegionGeometry
 from app.domain.metrology.operators import DepthResult, OpeningFit
 from app.domain.metrology.reconstruction import HostPlane
-from app.domain.metrology.scan import HeightMap, ReturnCode
+from app.domain.metrology.scan import MISSING_RETURN_CODES, ReturnCode
+from app.domain.metrology.support import host_footprint
+from app.domain.metrology.window import Grid
 
 _MIN_LEVEL_SAMPLES = 100
 
@@ -32,31 +34,8 @@ class ScanGates:
     failures: tuple[str, ...]
 
 
-def host_footprint(scan: HeightMap, region: RegionGeometry, margin_mm: float) -> np.ndarray:
-    """``(Nv, Nu)`` bool: where the host surface is expected whatever the placement error.
-
-    The nominal face shrunk by ``margin_mm`` minus every nominal hole disc grown by it, in the
-    commanded scan frame (no fitted geometry is needed, so it also works when fits fail).
-    """
-    u, v = scan.u_coords(), scan.v_coords()
-    in_u = (u >= margin_mm) & (u <= region.size_u_mm - margin_mm)
-    in_v = (v >= margin_mm) & (v <= region.size_v_mm - margin_mm)
-    mask = in_v[:, None] & in_u[None, :]
-    for hole in region.holes:
-        reach = hole.radius_mm + margin_mm
-        cols = np.flatnonzero(np.abs(u - hole.center_u_mm) <= reach)
-        rows = np.flatnonzero(np.abs(v - hole.center_v_mm) <= reach)
-        if len(cols) == 0 or len(rows) == 0:
-            continue
-        du = u[cols][None, :] - hole.center_u_mm
-        dv = v[rows][:, None] - hole.center_v_mm
-        window = mask[rows[0] : rows[-1] + 1, cols[0] : cols[-1] + 1]
-        window &= np.hypot(du, dv) > reach
-    return mask
-
-
 def _host_may_be_below(
-    scan: HeightMap, region: RegionGeometry, plane: PlaneCoefficients | None, band_mm: float
+    scan: Grid, region: RegionGeometry, plane: PlaneCoefficients | None, band_mm: float
 ) -> bool:
     """Whether any of the host can lie under the window: unseen, or its plane dips that low.
 
@@ -65,32 +44,38 @@ def _host_may_be_below(
     """
     if plane is None:
         return True
-    corners_u = np.array([0.0, region.size_u_mm, region.size_u_mm, 0.0])
-    corners_v = np.array([0.0, 0.0, region.size_v_mm, region.size_v_mm])
+    corners_u = np.array([0.0, region.host_size_u_mm, region.host_size_u_mm, 0.0])
+    corners_v = np.array([0.0, 0.0, region.host_size_v_mm, region.host_size_v_mm])
     lowest = float(plane.evaluate(corners_u, corners_v).min())
     return lowest - band_mm <= scan.meta.z_low_mm
 
 
 def scan_gates(
-    scan: HeightMap,
+    scan: Grid,
     region: RegionGeometry,
     plane: PlaneCoefficients | None,
     params: AdmissibilityParams,
+    footprint: np.ndarray | None = None,
 ) -> ScanGates:
     """Density and Z-clipping gates over the host footprint, and the observed host level.
 
-    Density counts missing returns only (NO_RETURN); out-of-range codes are clipping evidence.
+    Density counts missing returns only (NO_RETURN and the profiler's other missing-height
+    codes, ``MISSING_RETURN_CODES``); out-of-range codes are clipping evidence.
+    ``footprint`` is :func:`~app.domain.metrology.support.host_footprint` when already known.
     """
-    footprint = host_footprint(scan, region, params.placement_margin_mm)
+    if footprint is None:
+        footprint = host_footprint(scan, region, params.placement_margin_mm)
     codes = scan.code[footprint]
     n = int(codes.size)
     if n == 0:
         return ScanGates(0, 0.0, 0.0, 0.0, None, (F.LOW_DENSITY,))
-    valid = codes == ReturnCode.VALID
-    below = float(np.mean(codes == ReturnCode.BELOW_RANGE))
-    above = float(np.mean(codes == ReturnCode.ABOVE_RANGE))
-    returned = 1.0 - float(np.mean(codes == ReturnCode.NO_RETURN))
-    heights = scan.height[footprint][valid]
+    counts = np.bincount(codes, minlength=len(ReturnCode)) / n
+    below = float(counts[ReturnCode.BELOW_RANGE])
+    above = float(counts[ReturnCode.ABOVE_RANGE])
+    returned = 1.0 - float(sum(counts[int(c)] for c in MISSING_RETURN_CODES))
+    # The observed level is a diagnostic for the Z fix: every other row and column suffice.
+    heights = scan.height[::2, ::2][footprint[::2, ::2]]
+    heights = heights[np.isfinite(heights)]
     level = float(np.median(heights)) if len(heights) >= _MIN_LEVEL_SAMPLES else None
     failures = set()
     if below > params.max_clipped_fraction and _host_may_be_below(
@@ -151,6 +136,37 @@ def depth_failures(
     if result.mad_mm > params.max_floor_mad_mm:
         return {F.FIT_RESIDUAL}
     return set()
+
+
+def host_ring_failures(fraction: float, params: AdmissibilityParams) -> set[str]:
+    """``HOST_SUPPORT`` unless the host ring around a recessed feature is observed (eq. 19)."""
+    return {F.HOST_SUPPORT} if fraction < params.min_host_ring_fraction else set()
+
+
+def nested_failures(
+    outer: OpeningFit | None,
+    inner: OpeningFit | None,
+    ordered: bool,
+    nested: bool,
+    params: AdmissibilityParams,
+) -> set[str]:
+    """Coaxiality needs two valid, nested circle fits: their own gates plus ``NESTED_FIT``."""
+    failures = opening_failures(outer, params) | opening_failures(inner, params)
+    if not ordered:
+        failures.add(F.COUNTERBORE_LEVELS)
+    if failures or not nested:
+        failures.add(F.NESTED_FIT)
+    return failures
+
+
+def groove_failures(
+    floor: frozenset[str], extent_fraction: float, parallelism: bool, params: AdmissibilityParams
+) -> set[str]:
+    """Floor-fit gate of every groove record; parallelism also needs the floor's extent."""
+    failures = set(floor)
+    if parallelism and not failures and extent_fraction < params.min_floor_extent_fraction:
+        failures.add(F.FLOOR_EXTENT)
+    return failures
 
 
 def flatness_failures(coverage: float, truncated: bool, params: AdmissibilityParams) -> set[str]:

@@ -2,7 +2,9 @@
 
 For a circular opening on a planar patch, ``d_r`` is the DRF (u, v) distance between a
 candidate's fitted centre and the basic centre; candidates must have the required primitive type
-and lie inside the neighbourhood ``N_r`` (a disc of radius ``association_radius_mm``). The
+and lie inside the neighbourhood ``N_r`` (a disc of radius ``association_radius_mm``). Counterbores
+are circular openings at their outer contour. A groove's ``N_r`` is its basic footprint grown by
+the association radius, so that pieces of a fragmented groove are all seen (``openings.py``). The
 characteristic under test (diameter, depth, form, conformance) is never an input here, so an
 out-of-tolerance feature cannot be swapped for a candidate that happens to be closer to nominal.
 """
@@ -17,6 +19,7 @@ import numpy as np
 from app.domain.metrology import failures as F
 
 CIRCULAR_OPENING = "circular_opening"
+GROOVE = "groove"
 PROTRUSION = "protrusion"
 
 

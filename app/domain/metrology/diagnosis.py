@@ -10,15 +10,25 @@ Targeted fixes, in precedence order (the first that applies is proposed):
    nominal level w = 0 by more than ``HOST_LEVEL_TOLERANCE_MM`` in the direction of the
    clipping (low for BELOW, high for ABOVE), else ``larger_z_range``;
 2. boundary contact or truncation → ``widen_patch``;
-3. missing returns (low density, low interior coverage) → ``exposure``;
-4. a host plane without enough support → ``widen_patch``; an unstable tilt or fit → ``repeat``;
+3. missing returns → ``exposure``: low density, low interior coverage, a host ring around a
+   recessed feature without returns (``HOST_SUPPORT``), a step support region without returns
+   (``STEP_SUPPORT``), a counterbore level unobserved (``COUNTERBORE_LEVELS``), a groove floor
+   seen over too small an extent (``FLOOR_EXTENT``); a blind recess floor unobserved
+   (``NO_FLOOR``: a deep, narrow feature shadowed by its own wall) → ``second_direction``, a
+   reverse sweep fused with the first;
+4. a host plane without enough support → ``widen_patch``; an unstable tilt, fit or groove floor
+   (``FLOOR_FIT``) → ``repeat``;
 5. an opening contour partly unobserved without a fit problem (arc coverage, open contour) →
-   ``exposure`` (the rim lost returns).
+   ``exposure`` (the rim lost returns);
+6. nested circle fits of a counterbore that are not valid for another named reason
+   (``NESTED_FIT`` alone) → ``repeat``.
 
 Failures no acquisition change can fix from this configuration (``DRF_INVALID`` without boundary
 contact: a datum edge is not visible; ``NO_CANDIDATE``: the feature is not in this region) give
-``CHANGE_ACCESS``. ``AMBIGUOUS_ASSOCIATION`` and ``NO_FLOOR`` cannot be recovered by acquisition
-at all and give ``UNRESOLVED``, as does any needed fix once the reacquisition budget is spent.
+``CHANGE_ACCESS``. ``AMBIGUOUS_ASSOCIATION`` and a groove footprint fragmented on
+the part (``GROOVE_TRUNCATED`` without boundary contact: host-level material splits it) cannot be
+recovered by acquisition at all and give ``UNRESOLVED``, as does any needed fix once the
+reacquisition budget is spent.
 """
 
 from __future__ import annotations
@@ -34,7 +44,15 @@ from app.domain.metrology.model import RegionMeasurement
 Diagnostic = Literal["ADMITTED", "REACQUIRE", "CHANGE_ACCESS", "UNRESOLVED"]
 HOST_LEVEL_TOLERANCE_MM = 0.1
 
-_MISSING_RETURNS = (F.LOW_DENSITY, F.LOW_INTERIOR_COVERAGE)
+_MISSING_RETURNS = (
+    F.LOW_DENSITY,
+    F.LOW_INTERIOR_COVERAGE,
+    F.HOST_SUPPORT,
+    F.STEP_SUPPORT,
+    F.COUNTERBORE_LEVELS,
+    F.FLOOR_EXTENT,
+)
+_UNSTABLE_FIT = (F.TILT_RESIDUAL, F.FIT_RESIDUAL, F.FLOOR_FIT)
 _PARTIAL_CONTOUR = (F.ARC_COVERAGE, F.CONTOUR_OPEN)
 _CHANGE_ACCESS = (F.DRF_INVALID, F.NO_CANDIDATE)
 
@@ -75,16 +93,22 @@ def _targeted_fix(
     missing = [code for code in _MISSING_RETURNS if code in failures]
     if missing:
         return AcquisitionFix("exposure"), f"missing returns ({', '.join(missing)})"
+    if F.NO_FLOOR in failures:
+        return (AcquisitionFix("second_direction"),
+                "recess floor unobserved: sweep the other way too and fuse (occlusion shadow)")
     if F.TILT_RESIDUAL in failures and plane.get("support_ok", 0.0) < 0.5:
         return (
             AcquisitionFix("widen_patch", patch_grow_mm=DEFAULT_PATCH_GROW_MM),
             "host plane lacks support",
         )
-    if F.TILT_RESIDUAL in failures or F.FIT_RESIDUAL in failures:
-        return AcquisitionFix("repeat"), "unstable tilt or primitive fit"
+    unstable = [code for code in _UNSTABLE_FIT if code in failures]
+    if unstable:
+        return AcquisitionFix("repeat"), f"unstable tilt or primitive fit ({', '.join(unstable)})"
     partial = [code for code in _PARTIAL_CONTOUR if code in failures]
     if partial:
         return AcquisitionFix("exposure"), f"contour partly unobserved ({', '.join(partial)})"
+    if F.NESTED_FIT in failures:
+        return AcquisitionFix("repeat"), "counterbore circles not validly nested"
     return None
 
 

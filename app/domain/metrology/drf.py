@@ -3,9 +3,11 @@
 Primary A is the fitted host plane: it supplies the normal and the in-plane chart. Secondary B
 is the face edge nominally at v = 0, found where the host surface drops off towards the table;
 its fitted direction fixes the u axis. Tertiary C is the edge nominally at u = 0; its
-intersection with B fixes the origin. Edge samples sit midway between the last non-host and the
-first host pixel of each column (B) or row (C), within ``datum_search_mm`` of the nominal edge and
-``datum_inset_mm`` away from the corners.
+intersection with B fixes the origin. With a step, both edges are searched along the host
+region only (the lower tread drops off elsewhere), and their spread is judged against it. Edge
+samples sit midway between the last non-host and the first host pixel of each column (B) or row
+(C) — at the mean of the two rows' sweep coordinates — within ``datum_search_mm`` of the
+nominal edge and ``datum_inset_mm`` away from the corners.
 
 Accuracy limit: the drop to the table is binary in the height map, so every edge sample is
 quantised to ±pitch/2. When the part's yaw makes an edge cross several pixel rows the line fit
@@ -25,7 +27,7 @@ from app.domain.metrology import failures as F
 from app.domain.metrology.fit import LineFit, fit_line
 from app.domain.metrology.model import AdmissibilityParams, RegionGeometry
 from app.domain.metrology.reconstruction import PlaneChart
-from app.domain.metrology.scan import HeightMap
+from app.domain.metrology.window import Grid
 
 _QUANTISATION_BAND = 0.6
 
@@ -55,6 +57,18 @@ class DatumFrame:
         s = self.origin_s_mm + c * u - k * v
         t = self.origin_t_mm + k * u + c * v
         return self.chart.from_plane(s, t)
+
+    def affine(self) -> np.ndarray:
+        """``(2, 3)`` matrix ``M`` with DRF ``(u, v) = M @ (u_scan, v_scan, 1)`` (eq. 16)."""
+        c, k = np.cos(self.yaw_rad), np.sin(self.yaw_rad)
+        m00, m01, m11 = self.chart.m00, self.chart.m01, self.chart.m11
+        s0, t0 = self.origin_s_mm, self.origin_t_mm
+        return np.array(
+            [
+                [c * m00, c * m01 + k * m11, -(c * s0 + k * t0)],
+                [-k * m00, -k * m01 + c * m11, k * s0 - c * t0],
+            ]
+        )
 
     def summary(self) -> dict[str, float]:
         """JSON-safe description: origin and yaw in the scan frame, validity and residuals."""
@@ -88,33 +102,35 @@ def _first_host(mask: np.ndarray, axis: int) -> tuple[np.ndarray, np.ndarray]:
 
 
 def _edge_b(
-    scan: HeightMap, host: np.ndarray, region: RegionGeometry, p: AdmissibilityParams
+    scan: Grid, host: np.ndarray, region: RegionGeometry, p: AdmissibilityParams
 ) -> _EdgeSamples:
     u, v = scan.u_coords(), scan.v_coords()
     rows = np.flatnonzero(np.abs(v) <= p.datum_search_mm)
-    cols = np.flatnonzero((u >= p.datum_inset_mm) & (u <= region.size_u_mm - p.datum_inset_mm))
+    cols = np.flatnonzero((u >= p.datum_inset_mm) & (u <= region.host_size_u_mm - p.datum_inset_mm))
     if len(rows) < 2 or len(cols) == 0:
         return _EdgeSamples(np.empty((0, 2)), truncated=True)
     band = host[rows[0] : rows[-1] + 1][:, cols]
     first, ok = _first_host(band, axis=0)
     truncated = rows[0] == 0 and v[0] > -p.datum_search_mm and bool(band[0].mean() > 0.5)
-    edge_v = v[rows[0] + first[ok]] - 0.5 * scan.meta.pitch_v_mm
+    index = rows[0] + first[ok]
+    edge_v = 0.5 * (v[index - 1] + v[index])
     levels = len(np.unique(first[ok]))
     return _EdgeSamples(np.column_stack([u[cols[ok]], edge_v]), truncated, levels)
 
 
 def _edge_c(
-    scan: HeightMap, host: np.ndarray, region: RegionGeometry, p: AdmissibilityParams
+    scan: Grid, host: np.ndarray, region: RegionGeometry, p: AdmissibilityParams
 ) -> _EdgeSamples:
     u, v = scan.u_coords(), scan.v_coords()
     cols = np.flatnonzero(np.abs(u) <= p.datum_search_mm)
-    rows = np.flatnonzero((v >= p.datum_inset_mm) & (v <= region.size_v_mm - p.datum_inset_mm))
+    rows = np.flatnonzero((v >= p.datum_inset_mm) & (v <= region.host_size_v_mm - p.datum_inset_mm))
     if len(cols) < 2 or len(rows) == 0:
         return _EdgeSamples(np.empty((0, 2)), truncated=True)
     band = host[rows][:, cols[0] : cols[-1] + 1]
     first, ok = _first_host(band, axis=1)
     truncated = cols[0] == 0 and u[0] > -p.datum_search_mm and bool(band[:, 0].mean() > 0.5)
-    edge_u = u[cols[0] + first[ok]] - 0.5 * scan.meta.pitch_u_mm
+    index = cols[0] + first[ok]
+    edge_u = 0.5 * (u[index - 1] + u[index])
     levels = len(np.unique(first[ok]))
     return _EdgeSamples(np.column_stack([edge_u, v[rows[ok]]]), truncated, levels)
 
@@ -153,7 +169,7 @@ def _fit_datum_line(
 
 
 def build_drf(
-    scan: HeightMap,
+    scan: Grid,
     host: np.ndarray,
     region: RegionGeometry,
     chart: PlaneChart,
@@ -167,7 +183,7 @@ def build_drf(
         "b",
         _edge_b(scan, host, region, params),
         chart,
-        region.size_u_mm,
+        region.host_size_u_mm,
         pitch,
         params,
         diagnostics,
@@ -177,7 +193,7 @@ def build_drf(
         "c",
         _edge_c(scan, host, region, params),
         chart,
-        region.size_v_mm,
+        region.host_size_v_mm,
         pitch,
         params,
         diagnostics,

@@ -32,7 +32,30 @@ Feature-level:
 - ``NO_FLOOR``: depth asked of a through hole, or of a blind hole with fewer than
   ``min_floor_samples`` valid floor samples (occluded or missing) and no clipping to blame.
 - ``LOW_INTERIOR_COVERAGE``: flatness domain (face minus edge band, features and margin) has
-  fewer valid host samples than ``min_interior_coverage`` of its area.
+  fewer valid host samples than ``min_interior_coverage`` of its area; for recessed-defect
+  depth, the same domain (the host region less edge band and designed features).
+- ``HOST_SUPPORT``: a depth-type record (hole depth, seat/inner depth, groove depth) whose ring
+  of host surface around the feature (``host_ring_mm`` wide, beyond the wall band) holds valid
+  host samples over less than ``min_host_ring_fraction`` of its area: the host level next to
+  the feature is not observed, so the two height populations of eq. 19 are not both stable.
+- ``COUNTERBORE_LEVELS``: a counterbore lacks its two ordered contours (no seat population
+  between the host and the inner bore, or no inner region enclosed by the seat), or the
+  requested level (the seat for seat depth, the blind inner floor for inner depth) has fewer
+  than ``min_floor_samples`` valid samples.
+- ``NESTED_FIT``: coaxiality asked of a counterbore whose outer and inner circle fits are not
+  both valid (their own fit, coverage and closedness gates, reported beside it) or whose inner
+  circle is not nested inside the outer one.
+- ``GROOVE_TRUNCATED``: the groove footprint is not one connected, non-truncated component: it
+  touches the scan edge, or several opening pieces lie inside the groove's neighbourhood (the
+  basic footprint grown by ``association_radius_mm``), or the piece there is not elongated.
+- ``FLOOR_FIT``: a groove floor without a valid fit: fewer than ``min_floor_samples`` valid
+  floor-core samples, or their spread about the fitted floor plane (MAD) above
+  ``max_floor_mad_mm``. Every groove characteristic depends on it.
+- ``FLOOR_EXTENT``: groove-floor parallelism with floor samples spanning less than
+  ``min_floor_extent_fraction`` of the floor core along the major or minor axis.
+- ``STEP_SUPPORT``: a step-height support region (host side or lower tread) with valid returns
+  over less than ``min_step_coverage`` of its area. A tread under the Z window is
+  ``Z_CLIPPED_BELOW`` instead; an unstable tread population (MAD) is ``FIT_RESIDUAL``.
 """
 
 from __future__ import annotations
@@ -50,6 +73,13 @@ ARC_COVERAGE = "ARC_COVERAGE"
 CONTOUR_OPEN = "CONTOUR_OPEN"
 NO_FLOOR = "NO_FLOOR"
 LOW_INTERIOR_COVERAGE = "LOW_INTERIOR_COVERAGE"
+HOST_SUPPORT = "HOST_SUPPORT"
+COUNTERBORE_LEVELS = "COUNTERBORE_LEVELS"
+NESTED_FIT = "NESTED_FIT"
+GROOVE_TRUNCATED = "GROOVE_TRUNCATED"
+FLOOR_FIT = "FLOOR_FIT"
+FLOOR_EXTENT = "FLOOR_EXTENT"
+STEP_SUPPORT = "STEP_SUPPORT"
 
 ALL_FAILURES: tuple[str, ...] = (
     Z_CLIPPED_BELOW,
@@ -65,6 +95,13 @@ ALL_FAILURES: tuple[str, ...] = (
     CONTOUR_OPEN,
     NO_FLOOR,
     LOW_INTERIOR_COVERAGE,
+    HOST_SUPPORT,
+    COUNTERBORE_LEVELS,
+    NESTED_FIT,
+    GROOVE_TRUNCATED,
+    FLOOR_FIT,
+    FLOOR_EXTENT,
+    STEP_SUPPORT,
 )
 
 

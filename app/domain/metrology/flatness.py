@@ -1,8 +1,9 @@
 """Flatness of the host face: evaluation domain, interior coverage and the robust band.
 
-The domain is the face in the DRF minus an edge band and every designed feature grown by a
-margin (both its basic disc and, when associated, its fitted disc). Only host-population samples
-inside it are used (missing returns are excluded by construction).
+The domain is the host support region in the DRF (the face, less any lower tread) minus an edge
+band and every designed feature grown by a margin (its basic footprint and, when associated, its
+fitted one). Only host-population samples inside it are used (missing returns are excluded by
+construction). The same domain bounds the recessed-defect search (``defect.py``).
 """
 
 from __future__ import annotations
@@ -14,14 +15,31 @@ import numpy as np
 
 from app.domain.metrology.admissibility import flatness_failures
 from app.domain.metrology.drf import DatumFrame
+from app.domain.metrology.fit import fit_plane
 from app.domain.metrology.model import AdmissibilityParams, RegionGeometry
-from app.domain.metrology.openings import LocatedHole, footprint_truncated
-from app.domain.metrology.operators import flatness_band
+from app.domain.metrology.openings import footprint_truncated
+from app.domain.metrology.operators import tail_quantiles
 from app.domain.metrology.reconstruction import HeightPopulations
-from app.domain.metrology.scan import HeightMap
+from app.domain.metrology.support import (
+    Keepout,
+    designed_keepouts,
+    domain_area,
+    domain_mask,
+    host_box,
+    sample_area,
+)
+from app.domain.metrology.window import Grid
 
-_AREA_RASTER_PX = 4
-Disc = tuple[float, float, float]
+_PLANE_FIT_STRIDE = 4
+
+
+@dataclass(frozen=True, eq=False)
+class HostDomain:
+    """``(Nv, Nu)`` bool domain mask, its DRF area (mm²) and whether the map edge cuts it."""
+
+    mask: np.ndarray
+    area_mm2: float
+    truncated: bool
 
 
 @dataclass(frozen=True)
@@ -33,84 +51,68 @@ class FlatnessEvaluation:
     details: dict[str, float]
 
 
-def _excluded_discs(
-    region: RegionGeometry, located: Sequence[LocatedHole], margin_mm: float
-) -> list[Disc]:
-    discs = [(h.center_u_mm, h.center_v_mm, h.radius_mm + margin_mm) for h in region.holes]
-    for item in located:
-        if item.opening is not None and item.opening.fit is not None:
-            c = item.opening.fit.circle
-            discs.append((c.center_u_mm, c.center_v_mm, c.radius_mm + margin_mm))
-    return discs
-
-
-def _window(values: np.ndarray, centre: float, reach: float) -> slice:
-    index = np.flatnonzero(np.abs(values - centre) <= reach)
-    return slice(0, 0) if len(index) == 0 else slice(int(index[0]), int(index[-1]) + 1)
-
-
-def _domain_mask(
-    du: np.ndarray,
-    dv: np.ndarray,
+def host_domain(
+    grid: Grid,
     region: RegionGeometry,
-    band_mm: float,
-    discs: Sequence[Disc],
-    windows: Sequence[tuple[slice, slice]],
-) -> np.ndarray:
-    """``du``/``dv`` are DRF coordinates of a grid; ``windows`` bound each disc on that grid."""
-    keep = (du >= band_mm) & (du <= region.size_u_mm - band_mm)
-    keep = keep & (dv >= band_mm) & (dv <= region.size_v_mm - band_mm)
-    for (eu, ev, er), (rows, cols) in zip(discs, windows, strict=True):
-        part = keep[rows, cols]
-        part &= np.hypot(du[rows, cols] - eu, dv[rows, cols] - ev) > er
-    return keep
+    frame: DatumFrame,
+    fitted: Sequence[Keepout],
+    params: AdmissibilityParams,
+) -> HostDomain:
+    """The flatness / defect domain; ``fitted`` are measured feature footprints (+ margin)."""
+    band = params.edge_band_mm + (0.0 if frame.valid else params.placement_margin_mm)
+    box = host_box(region, band)
+    keepouts = [*designed_keepouts(region, params.feature_margin_mm), *fitted]
+    half_u, half_v = 0.5 * (box[1] - box[0]), 0.5 * (box[3] - box[2])
+    truncated = footprint_truncated(
+        grid, frame, 0.5 * (box[0] + box[1]), 0.5 * (box[2] + box[3]), half_u, half_v, 0.0
+    )
+    return HostDomain(
+        mask=domain_mask(grid, frame, box, keepouts),
+        area_mm2=domain_area(box, keepouts),
+        truncated=truncated,
+    )
+
+
+def _detrended(residual: np.ndarray, samples: np.ndarray, grid: Grid) -> np.ndarray:
+    """Host residuals of ``samples`` about their own least-squares plane, mm (normal distance).
+
+    A plane in scan coordinates is a plane in DRF coordinates (the DRF is affine), so the plane
+    is fitted on an even sub-grid of the samples and removed row by row.
+    """
+    u, v = grid.u_coords(), grid.v_coords()
+    step = _PLANE_FIT_STRIDE
+    sub = samples[::step, ::step]
+    rows, cols = np.nonzero(sub)
+    if len(rows) < 3:
+        rows, cols = np.nonzero(samples)
+        step = 1
+    plane = fit_plane(u[::step][cols], v[::step][rows], residual[::step, ::step][rows, cols])
+    detrended = np.subtract(residual, (plane.a * u + plane.c)[None, :])
+    detrended -= (plane.b * v)[:, None]
+    return detrended[samples] * plane.normal_w
 
 
 def evaluate_flatness(
-    scan: HeightMap,
-    region: RegionGeometry,
+    grid: Grid,
     frame: DatumFrame,
     populations: HeightPopulations,
-    located: Sequence[LocatedHole],
+    domain: HostDomain,
     params: AdmissibilityParams,
 ) -> FlatnessEvaluation:
     """Robust peak-to-valley of host residuals over the flatness domain, with its gates."""
-    band = params.edge_band_mm + (0.0 if frame.valid else params.placement_margin_mm)
-    discs = _excluded_discs(region, located, params.feature_margin_mm)
-    u, v = scan.u_coords(), scan.v_coords()
-    slack = 2.0 * max(scan.meta.pitch_u_mm, scan.meta.pitch_v_mm)
-    scan_windows = []
-    for eu, ev, er in discs:
-        su, sv = frame.from_drf(np.asarray(eu), np.asarray(ev))
-        scan_windows.append((_window(v, float(sv), er + slack), _window(u, float(su), er + slack)))
-    du, dv = frame.to_drf(u[None, :], v[:, None])
-    samples = _domain_mask(du, dv, region, band, discs, scan_windows) & populations.host
-
-    step = _AREA_RASTER_PX * min(scan.meta.pitch_u_mm, scan.meta.pitch_v_mm)
-    gu = np.arange(0.5 * step, region.size_u_mm, step)
-    gv = np.arange(0.5 * step, region.size_v_mm, step)
-    grid_u, grid_v = np.broadcast_arrays(gu[None, :], gv[:, None])
-    grid_windows = [
-        (_window(gv, ev, er + step), _window(gu, eu, er + step)) for eu, ev, er in discs
-    ]
-    area = float(_domain_mask(grid_u, grid_v, region, band, discs, grid_windows).sum()) * step**2
-    pixel_area = scan.meta.pitch_u_mm * scan.meta.pitch_v_mm * frame.chart.m00 * frame.chart.m11
-    n_samples = int(samples.sum())
-    coverage = n_samples * pixel_area / area if area > 0.0 else 0.0
-    half_u, half_v = 0.5 * region.size_u_mm - band, 0.5 * region.size_v_mm - band
-    truncated = footprint_truncated(
-        scan, frame, 0.5 * region.size_u_mm, 0.5 * region.size_v_mm, half_u, half_v, 0.0
-    )
+    samples = domain.mask & populations.host
+    covered = sample_area(samples, grid, frame)
+    coverage = covered / domain.area_mm2 if domain.area_mm2 > 0.0 else 0.0
+    n_samples = int(np.count_nonzero(samples))
     details = {"interior_coverage": coverage, "n_samples": float(n_samples)}
     value = None
     if n_samples >= 3:
-        result = flatness_band(
-            du[samples], dv[samples], populations.residual[samples], params.flatness_quantile
-        )
-        value = result.flatness_mm
-        details["residual_rms_mm"] = result.rms_mm
+        residual = _detrended(populations.residual, samples, grid)
+        low, high = tail_quantiles(residual, params.flatness_quantile)
+        value = high - low
+        details["residual_rms_mm"] = float(np.sqrt(residual @ residual / len(residual)))
     return FlatnessEvaluation(
         value_mm=value,
-        failures=frozenset(flatness_failures(coverage, truncated, params)),
+        failures=frozenset(flatness_failures(coverage, domain.truncated, params)),
         details=details,
     )

@@ -1,15 +1,16 @@
 """The measurement expert on one registered scan: ``measure_region``.
 
-Pipeline (paper §Measurement Expert): scan gates (density, clipping) → host plane by RANSAC and
-refit (tilt removal) → height populations → DRF (eq. 16) → opening candidates and circle fits
-(eq. 18) → association by basic location (eq. 17) → operators (eq. 18–19, true position,
-flatness) → admissibility ``b_r`` (eq. 21). Tolerances are never consulted.
+Pipeline (paper §Measurement Expert): evidence window → nominal host footprint → scan gates
+(density, clipping) → host plane by RANSAC on the footprint and refit (tilt removal) → height
+populations → DRF (eq. 16) → candidates typed from their footprints, circle fits (eq. 18) →
+association by basic location and type (eq. 17) → operators (eqs. 18–19, counterbore, groove,
+step, true position, coaxiality, flatness, parallelism, defect depth) → admissibility ``b_r``
+(eq. 21). Tolerances are never consulted.
 """
 
 from __future__ import annotations
 
-import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -17,14 +18,14 @@ import numpy as np
 from app.domain.metrology import failures as F
 from app.domain.metrology.admissibility import (
     ScanGates,
-    depth_failures,
-    opening_failures,
     plane_failures,
     plane_support_ok,
     scan_gates,
 )
+from app.domain.metrology.counterbore import CounterboreEvaluation, evaluate_counterbore
 from app.domain.metrology.drf import DatumFrame, build_drf, nominal_frame
-from app.domain.metrology.flatness import evaluate_flatness
+from app.domain.metrology.flatness import HostDomain, host_domain
+from app.domain.metrology.groove import GrooveEvaluation, evaluate_groove
 from app.domain.metrology.model import (
     CHARACTERISTICS,
     AdmissibilityParams,
@@ -34,70 +35,76 @@ from app.domain.metrology.model import (
     RegionMeasurement,
 )
 from app.domain.metrology.openings import (
-    LocatedHole,
-    Opening,
+    LocatedFeature,
     find_openings,
-    locate_hole,
+    locate_circular,
+    locate_groove,
 )
-from app.domain.metrology.operators import (
-    DepthResult,
-    recess_depth,
-    true_position,
+from app.domain.metrology.reconstruction import HostPlane, PlaneChart, reconstruct
+from app.domain.metrology.records import (
+    counterbore_record,
+    groove_record,
+    hole_record,
+    region_record,
+    step_record,
 )
-from app.domain.metrology.reconstruction import (
-    HeightPopulations,
-    HostPlane,
-    PlaneChart,
-    fit_host_plane,
-    separate_populations,
-)
-from app.domain.metrology.scan import HeightMap, ReturnCode
+from app.domain.metrology.scan import HeightMap
+from app.domain.metrology.scene import Scene, finite, record
 from app.domain.metrology.segmentation import segment_non_host
+from app.domain.metrology.support import Keepout, host_footprint
+from app.domain.metrology.window import evidence_window
 
 _MAX_DATUMS = 3
-# Characteristics whose evaluation region is defined in the full A|B|C frame.
-_LOCATED = frozenset({"true_position", "flatness"})
-_FEATURE_CHARACTERISTICS = frozenset({"diameter", "depth", "true_position"})
+_KINDS: dict[str, frozenset[str]] = {
+    "hole": frozenset({"diameter", "depth", "true_position"}),
+    "counterbore": frozenset(
+        {
+            "outer_diameter",
+            "inner_diameter",
+            "seat_depth",
+            "inner_depth",
+            "coaxiality",
+            "true_position",
+        }
+    ),
+    "groove": frozenset({"groove_length", "groove_width", "groove_depth", "parallelism"}),
+    "step": frozenset({"step_height"}),
+}
+_REGION_LEVEL = frozenset({"flatness", "defect_depth"})
 DEFAULT_PARAMS = AdmissibilityParams()
 
 
-@dataclass(frozen=True)
-class _Scene:
-    """Everything the tasks of one scan share."""
-
-    scan: HeightMap
-    region: RegionGeometry
-    params: AdmissibilityParams
-    gates: ScanGates
-    plane: HostPlane
-    populations: HeightPopulations
-    frame: DatumFrame
-    drf: DatumFrame
-    scan_failures: frozenset[str]
-    openings: tuple[Opening, ...]
+def _kind(region: RegionGeometry, feature_id: str) -> str | None:
+    if region.hole(feature_id) is not None:
+        return "hole"
+    if region.counterbore(feature_id) is not None:
+        return "counterbore"
+    if region.groove(feature_id) is not None:
+        return "groove"
+    if region.step(feature_id) is not None:
+        return "step"
+    return None
 
 
-def _check_tasks(tasks: Sequence[MeasurementTask]) -> None:
+def _check_tasks(region: RegionGeometry, tasks: Sequence[MeasurementTask]) -> None:
     for task in tasks:
-        if task.characteristic not in CHARACTERISTICS:
-            raise ValueError(
-                f"{task.requirement_id}: unknown characteristic {task.characteristic!r}"
-            )
-        if task.characteristic in _FEATURE_CHARACTERISTICS and task.feature_id is None:
-            raise ValueError(f"{task.requirement_id}: {task.characteristic} needs a feature_id")
+        rid, kind = task.requirement_id, task.characteristic
+        if kind not in CHARACTERISTICS:
+            raise ValueError(f"{rid}: unknown characteristic {kind!r}")
+        if kind not in _REGION_LEVEL and task.feature_id is None:
+            raise ValueError(f"{rid}: {kind} needs a feature_id")
         if len(task.datums) > _MAX_DATUMS:
-            raise ValueError(f"{task.requirement_id}: at most 3 datums (plane, edge, edge)")
-
-
-def _finite(values: Mapping[str, float | int | None]) -> dict[str, float]:
-    return {k: float(x) for k, x in values.items() if x is not None and math.isfinite(float(x))}
+            raise ValueError(f"{rid}: at most 3 datums (plane, edge, edge)")
+        feature = _kind(region, task.feature_id) if task.feature_id else None
+        if feature is not None and kind not in _KINDS[feature]:
+            raise ValueError(f"{rid}: {kind} does not apply to {feature} {task.feature_id}")
 
 
 def _plane_summary(
     plane: HostPlane, gates: ScanGates, params: AdmissibilityParams
 ) -> dict[str, float]:
     coefficients = plane.coefficients
-    return _finite(
+    return finite(
         {
             "a": coefficients.a if coefficients else None,
             "b": coefficients.b if coefficients else None,
@@ -117,120 +124,145 @@ def _plane_summary(
     )
 
 
-def _depends_on_drf(task: MeasurementTask) -> bool:
-    """Whether the edge datums matter: for a position, a flatness domain, a secondary datum.
-
-    Datum labels are the specification's; their roles are positional (primary = host plane,
-    secondary = the v_min edge, tertiary = the u_min edge), so only the count matters here.
-    """
-    return task.characteristic in _LOCATED or len(task.datums) > 1
-
-
-def _opening_details(located: LocatedHole) -> dict[str, float | int | None]:
-    details: dict[str, float | int | None] = {"association_distance_mm": located.distance_mm}
-    opening = located.opening
-    if opening is not None and opening.fit is not None:
-        circle = opening.fit.circle
-        details.update(
-            center_u_mm=circle.center_u_mm,
-            center_v_mm=circle.center_v_mm,
-            radius_mm=circle.radius_mm,
-            fit_rms_mm=circle.rms_mm,
-            inlier_fraction=circle.inlier_fraction,
-            arc_coverage=opening.fit.arc_coverage,
-            max_gap_deg=opening.fit.max_gap_deg,
-            n_contour=opening.fit.n_points,
-        )
-    return details
-
-
-def _floor(scene: _Scene, located: LocatedHole) -> tuple[DepthResult | None, float, int]:
-    """Floor core of a blind hole: eq. 19 depth, BELOW_RANGE fraction and core size."""
-    hole, scan, p = located.hole, scene.scan, scene.params
-    fit = located.opening.fit if located.opening is not None else None
-    cu, cv, r = hole.center_u_mm, hole.center_v_mm, hole.radius_mm
-    if fit is not None:
-        cu, cv, r = fit.circle.center_u_mm, fit.circle.center_v_mm, fit.circle.radius_mm
-    core = r - p.wall_band_mm
-    if core <= 0.0:
-        return None, 0.0, 0
-    su, sv = scene.frame.from_drf(np.asarray(cu), np.asarray(cv))
-    u, v = scan.u_coords(), scan.v_coords()
-    cols = np.flatnonzero(np.abs(u - su) <= core + 2 * scan.meta.pitch_u_mm)
-    rows = np.flatnonzero(np.abs(v - sv) <= core + 2 * scan.meta.pitch_v_mm)
-    if len(cols) == 0 or len(rows) == 0:
-        return None, 0.0, 0
-    window = (slice(rows[0], rows[-1] + 1), slice(cols[0], cols[-1] + 1))
-    du, dv = scene.frame.to_drf(u[window[1]][None, :], v[window[0]][:, None])
-    inside = np.hypot(du - cu, dv - cv) < core
-    n_core = int(inside.sum())
-    if n_core == 0:
-        return None, 0.0, 0
-    below = float(np.mean(scan.code[window][inside] == ReturnCode.BELOW_RANGE))
-    floor = inside & scene.populations.recessed[window]
-    if not floor.any() or scene.plane.coefficients is None:
-        return None, below, n_core
-    separation = -scene.populations.residual[window][floor] * scene.plane.coefficients.normal_w
-    return recess_depth(separation), below, n_core
-
-
-def _flatness(scene: _Scene, task: MeasurementTask, located: Sequence[LocatedHole]) -> Measurement:
-    result = evaluate_flatness(
-        scene.scan, scene.region, scene.frame, scene.populations, located, scene.params
+def reconstruct_scene(
+    scan: HeightMap, region: RegionGeometry, params: AdmissibilityParams
+) -> Scene:
+    """Everything before the operators: window, gates, plane, populations, DRF, candidates."""
+    grid = evidence_window(scan, region, params.evidence_margin_mm)
+    footprint = host_footprint(grid, region, params.placement_margin_mm)
+    plane, populations = reconstruct(
+        grid,
+        inlier_mm=params.plane_inlier_mm,
+        host_band_mm=params.host_band_mm,
+        size_u_mm=region.host_size_u_mm,
+        size_v_mm=region.host_size_v_mm,
+        support=footprint,
     )
-    # Without a valid DRF the domain is only guessed: its coverage proves nothing either way.
-    own = result.failures if scene.drf.valid else frozenset()
-    return _record(task, scene, result.value_mm, own, result.details)
+    gates = scan_gates(grid, region, plane.coefficients, params, footprint)
+    chart = PlaneChart.of(plane.coefficients)
+    if plane.coefficients is not None:
+        drf = build_drf(grid, populations.host, region, chart, params)
+    else:
+        drf = DatumFrame(chart, 0.0, 0.0, 0.0, False, (F.DRF_INVALID,))
+    frame = drf if drf.valid else nominal_frame(chart)
+    pixel_area = grid.meta.pitch_u_mm * grid.meta.pitch_v_mm
+    segmentation = segment_non_host(
+        populations.host, max(1, int(np.ceil(params.min_opening_area_mm2 / pixel_area)))
+    )
+    return Scene(
+        grid=grid,
+        region=region,
+        params=params,
+        gates=gates,
+        plane=plane,
+        populations=populations,
+        frame=frame,
+        drf=drf,
+        scan_failures=frozenset(gates.failures) | frozenset(plane_failures(plane, params)),
+        segmentation=segmentation,
+        openings=find_openings(grid, segmentation, populations.raised, frame, region, params),
+    )
 
 
-def _record(
-    task: MeasurementTask,
-    scene: _Scene,
-    value: float | None,
-    own: set[str] | frozenset[str],
-    details: Mapping[str, float | int | None],
+def _locate(scene: Scene, feature_id: str) -> LocatedFeature | None:
+    region, p = scene.region, scene.params
+    hole, bore, groove = (
+        region.hole(feature_id),
+        region.counterbore(feature_id),
+        region.groove(feature_id),
+    )
+    if hole is not None:
+        cu, cv, r = hole.center_u_mm, hole.center_v_mm, hole.radius_mm
+    elif bore is not None:
+        cu, cv, r = bore.center_u_mm, bore.center_v_mm, bore.outer_radius_mm
+    elif groove is not None:
+        return locate_groove(groove, scene.openings, scene.grid, scene.frame, p)
+    else:
+        return None
+    return locate_circular(feature_id, cu, cv, r, scene.openings, scene.grid, scene.frame, p)
+
+
+@dataclass(frozen=True)
+class _Evidence:
+    """Located features and the evaluated geometry of the counterbores and grooves needed."""
+
+    located: dict[str, LocatedFeature]
+    counterbores: dict[str, CounterboreEvaluation]
+    grooves: dict[str, GrooveEvaluation]
+
+    def fitted_keepouts(self, margin_mm: float) -> list[Keepout]:
+        """Measured footprints of the located features grown by ``margin_mm`` (DRF)."""
+        out = []
+        for item in self.located.values():
+            if item.opening is not None and item.opening.fit is not None:
+                c = item.opening.fit.circle
+                out.append(Keepout(c.center_u_mm, c.center_v_mm, c.radius_mm + margin_mm, 0.0))
+        out += [g.footprint(margin_mm) for g in self.grooves.values()]
+        return out
+
+
+def _evidence(scene: Scene, tasks: Sequence[MeasurementTask]) -> _Evidence:
+    region = scene.region
+    wanted = {t.feature_id for t in tasks if t.feature_id is not None}
+    if any(t.characteristic in _REGION_LEVEL for t in tasks):
+        wanted |= {h.feature_id for h in region.holes}
+        wanted |= {c.feature_id for c in region.counterbores}
+        wanted |= {g.feature_id for g in region.grooves}
+    located = {}
+    for fid in sorted(wanted):
+        item = _locate(scene, fid)
+        if item is not None:
+            located[fid] = item
+    counterbores, grooves = {}, {}
+    plane = scene.coefficients
+    for fid, item in located.items():
+        if item.opening is None or plane is None:
+            continue
+        bore = region.counterbore(fid)
+        if bore is not None:
+            counterbores[fid] = evaluate_counterbore(
+                scene.grid,
+                scene.segmentation,
+                item.opening,
+                bore,
+                scene.frame,
+                scene.populations,
+                plane,
+                scene.params,
+            )
+        if region.groove(fid) is not None:
+            grooves[fid] = evaluate_groove(
+                scene.grid,
+                scene.segmentation,
+                item.opening,
+                scene.frame,
+                scene.populations,
+                plane,
+                scene.params,
+            )
+    return _Evidence(located, counterbores, grooves)
+
+
+def _measure_task(
+    task: MeasurementTask, scene: Scene, evidence: _Evidence, domain: HostDomain | None
 ) -> Measurement:
-    failures = set(own) | scene.scan_failures
-    if _depends_on_drf(task):
-        failures |= set(scene.drf.failures)
-    codes = F.ordered(failures)
-    return Measurement(
-        requirement_id=task.requirement_id,
-        characteristic=task.characteristic,
-        feature_id=task.feature_id,
-        value_mm=value,
-        admissible=not codes,
-        failures=codes,
-        details=_finite(details),
-    )
-
-
-def _feature(task: MeasurementTask, scene: _Scene, located: LocatedHole | None) -> Measurement:
+    region = scene.region
+    if task.characteristic in _REGION_LEVEL:
+        assert domain is not None
+        return region_record(task, scene, domain)
+    fid = task.feature_id or ""
+    step = region.step(fid)
+    if step is not None:
+        return step_record(task, scene, step)
+    located = evidence.located.get(fid)
     if located is None:
-        return _record(task, scene, None, {F.NO_CANDIDATE}, {})
-    details = _opening_details(located)
-    failures = set(located.failures)
-    fit = located.opening.fit if located.opening is not None else None
-    if task.characteristic == "depth":
-        if located.hole.depth_mm is None:
-            return _record(task, scene, None, failures | {F.NO_FLOOR}, details)
-        result, below, n_core = _floor(scene, located)
-        failures |= depth_failures(result, below, scene.params)
-        details.update(floor_below_fraction=below, n_floor_core=n_core)
-        if result is not None:
-            details.update(n_floor=result.n_samples, floor_mad_mm=result.mad_mm)
-        return _record(task, scene, result.depth_mm if result else None, failures, details)
-    if located.opening is not None:
-        failures |= opening_failures(fit, scene.params)
-    if fit is None:
-        return _record(task, scene, None, failures, details)
-    circle = fit.circle
-    if task.characteristic == "diameter":
-        return _record(task, scene, circle.diameter_mm, failures, details)
-    value = true_position(
-        circle.center_u_mm, circle.center_v_mm, located.hole.center_u_mm, located.hole.center_v_mm
-    )
-    return _record(task, scene, value, failures, details)
+        return record(task, scene, None, {F.NO_CANDIDATE}, {})
+    hole, bore = region.hole(fid), region.counterbore(fid)
+    if hole is not None:
+        return hole_record(task, scene, located, hole)
+    if bore is not None:
+        return counterbore_record(task, scene, located, bore, evidence.counterbores.get(fid))
+    return groove_record(task, scene, located, evidence.grooves.get(fid))
 
 
 def measure_region(
@@ -240,53 +272,23 @@ def measure_region(
     params: AdmissibilityParams = DEFAULT_PARAMS,
 ) -> RegionMeasurement:
     """Measure every task on one registered scan of ``region`` and decide its admissibility."""
-    _check_tasks(tasks)
-    plane = fit_host_plane(
-        scan,
-        inlier_mm=params.plane_inlier_mm,
-        size_u_mm=region.size_u_mm,
-        size_v_mm=region.size_v_mm,
-    )
-    gates = scan_gates(scan, region, plane.coefficients, params)
-    populations = separate_populations(scan, plane.coefficients, params.host_band_mm)
-    chart = PlaneChart.of(plane.coefficients)
-    if plane.coefficients is not None:
-        drf = build_drf(scan, populations.host, region, chart, params)
-    else:
-        drf = DatumFrame(chart, 0.0, 0.0, 0.0, False, (F.DRF_INVALID,))
-    frame = drf if drf.valid else nominal_frame(chart)
-    pixel_area = scan.meta.pitch_u_mm * scan.meta.pitch_v_mm
-    segmentation = segment_non_host(
-        populations.host, max(1, int(np.ceil(params.min_opening_area_mm2 / pixel_area)))
-    )
-    scene = _Scene(
-        scan=scan,
-        region=region,
-        params=params,
-        gates=gates,
-        plane=plane,
-        populations=populations,
-        frame=frame,
-        drf=drf,
-        scan_failures=frozenset(gates.failures) | frozenset(plane_failures(plane, params)),
-        openings=find_openings(scan, segmentation, populations.raised, frame, region, params),
-    )
-    located: dict[str, LocatedHole] = {}
-    for hole in region.holes:
-        if any(t.feature_id == hole.feature_id for t in tasks) or any(
-            t.characteristic == "flatness" for t in tasks
-        ):
-            located[hole.feature_id] = locate_hole(hole, scene.openings, scan, frame, params)
-    measurements = []
-    for task in tasks:
-        if task.characteristic == "flatness":
-            measurements.append(_flatness(scene, task, tuple(located.values())))
-        else:
-            measurements.append(_feature(task, scene, located.get(task.feature_id or "")))
+    _check_tasks(region, tasks)
+    scene = reconstruct_scene(scan, region, params)
+    evidence = _evidence(scene, tasks)
+    domain = None
+    if any(t.characteristic in _REGION_LEVEL for t in tasks):
+        domain = host_domain(
+            scene.grid,
+            region,
+            scene.frame,
+            evidence.fitted_keepouts(params.feature_margin_mm),
+            params,
+        )
+    measurements = tuple(_measure_task(t, scene, evidence, domain) for t in tasks)
     return RegionMeasurement(
         region_id=region.region_id,
-        measurements=tuple(measurements),
-        plane=_plane_summary(plane, gates, params),
-        drf=drf.summary(),
-        common_failures=F.ordered(set(scene.scan_failures) | set(drf.failures)),
+        measurements=measurements,
+        plane=_plane_summary(scene.plane, scene.gates, params),
+        drf=scene.drf.summary(),
+        common_failures=F.ordered(set(scene.scan_failures) | set(scene.drf.failures)),
     )

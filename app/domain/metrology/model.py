@@ -11,8 +11,40 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Literal
 
-Characteristic = Literal["diameter", "depth", "true_position", "flatness"]
-CHARACTERISTICS: tuple[Characteristic, ...] = ("diameter", "depth", "true_position", "flatness")
+Characteristic = Literal[
+    "diameter",
+    "depth",
+    "true_position",
+    "flatness",
+    "outer_diameter",
+    "inner_diameter",
+    "seat_depth",
+    "inner_depth",
+    "coaxiality",
+    "groove_length",
+    "groove_width",
+    "groove_depth",
+    "parallelism",
+    "step_height",
+    "defect_depth",
+]
+CHARACTERISTICS: tuple[Characteristic, ...] = (
+    "diameter",
+    "depth",
+    "true_position",
+    "flatness",
+    "outer_diameter",
+    "inner_diameter",
+    "seat_depth",
+    "inner_depth",
+    "coaxiality",
+    "groove_length",
+    "groove_width",
+    "groove_depth",
+    "parallelism",
+    "step_height",
+    "defect_depth",
+)
 
 
 @dataclass(frozen=True)
@@ -32,13 +64,92 @@ class HoleGeometry:
 
 
 @dataclass(frozen=True)
+class CounterboreGeometry:
+    """Basic geometry of a counterbore: a seat of the outer diameter over a coaxial inner bore.
+
+    Both depths are measured from the host surface; ``inner_depth_mm=None`` is a through bore.
+    """
+
+    feature_id: str
+    center_u_mm: float
+    center_v_mm: float
+    outer_diameter_mm: float
+    seat_depth_mm: float
+    inner_diameter_mm: float
+    inner_depth_mm: float | None
+
+    def __post_init__(self) -> None:
+        if not 0.0 < self.inner_diameter_mm < self.outer_diameter_mm:
+            raise ValueError(f"{self.feature_id}: needs 0 < inner diameter < outer diameter")
+        if self.seat_depth_mm <= 0.0:
+            raise ValueError(f"{self.feature_id}: seat depth must be positive")
+        if self.inner_depth_mm is not None and self.inner_depth_mm <= self.seat_depth_mm:
+            raise ValueError(f"{self.feature_id}: inner depth must exceed the seat depth")
+
+    @property
+    def outer_radius_mm(self) -> float:
+        """Nominal seat radius, mm."""
+        return 0.5 * self.outer_diameter_mm
+
+    @property
+    def inner_radius_mm(self) -> float:
+        """Nominal inner-bore radius, mm."""
+        return 0.5 * self.inner_diameter_mm
+
+
+@dataclass(frozen=True)
+class GrooveGeometry:
+    """Basic geometry of a groove: a rectangular footprint ``length × width`` with a flat floor.
+
+    ``angle_deg`` is the major (length) axis from +u, counter-clockwise; the ends are square
+    (a rectangular footprint: the extent operators are exact for it, see ``groove.py``).
+    """
+
+    feature_id: str
+    center_u_mm: float
+    center_v_mm: float
+    length_mm: float
+    width_mm: float
+    depth_mm: float
+    angle_deg: float
+
+    def __post_init__(self) -> None:
+        if not 0.0 < self.width_mm < self.length_mm:
+            raise ValueError(f"{self.feature_id}: needs 0 < width < length")
+        if self.depth_mm <= 0.0:
+            raise ValueError(f"{self.feature_id}: depth must be positive")
+
+
+@dataclass(frozen=True)
+class StepGeometry:
+    """A step: points with (u or v) > ``boundary_mm`` lie ``height_mm`` below the host."""
+
+    feature_id: str
+    axis: Literal["u", "v"]
+    boundary_mm: float
+    height_mm: float
+
+    def __post_init__(self) -> None:
+        if self.axis not in ("u", "v") or self.boundary_mm <= 0.0 or self.height_mm <= 0.0:
+            raise ValueError(f"{self.feature_id}: needs axis u|v, boundary > 0 and height > 0")
+
+
+@dataclass(frozen=True)
 class RegionGeometry:
-    """Nominal geometry of one inspected face (a planar host with circular openings)."""
+    """Nominal geometry of one inspected face: a planar host, its openings, grooves and steps.
+
+    With a step the host is the higher support region (``u`` or ``v`` at most the boundary);
+    datum edges B (v_min) and C (u_min) stay where they are, and every designed opening or
+    groove lies on the host region.
+    """
 
     region_id: str
     size_u_mm: float
     size_v_mm: float
     holes: tuple[HoleGeometry, ...]
+    counterbores: tuple[CounterboreGeometry, ...] = ()
+    grooves: tuple[GrooveGeometry, ...] = ()
+    steps: tuple[StepGeometry, ...] = ()
 
     def hole(self, feature_id: str) -> HoleGeometry | None:
         """The hole with this identifier, or None when the region has no such feature."""
@@ -46,6 +157,28 @@ class RegionGeometry:
             if hole.feature_id == feature_id:
                 return hole
         return None
+
+    def counterbore(self, feature_id: str) -> CounterboreGeometry | None:
+        """The counterbore with this identifier, or None."""
+        return next((c for c in self.counterbores if c.feature_id == feature_id), None)
+
+    def groove(self, feature_id: str) -> GrooveGeometry | None:
+        """The groove with this identifier, or None."""
+        return next((g for g in self.grooves if g.feature_id == feature_id), None)
+
+    def step(self, feature_id: str) -> StepGeometry | None:
+        """The step with this identifier, or None."""
+        return next((s for s in self.steps if s.feature_id == feature_id), None)
+
+    @property
+    def host_size_u_mm(self) -> float:
+        """u extent of the host support region ``[0, host_size_u]`` (the face less lower treads)."""
+        return min([self.size_u_mm, *(s.boundary_mm for s in self.steps if s.axis == "u")])
+
+    @property
+    def host_size_v_mm(self) -> float:
+        """v extent of the host support region ``[0, host_size_v]``."""
+        return min([self.size_v_mm, *(s.boundary_mm for s in self.steps if s.axis == "v")])
 
 
 @dataclass(frozen=True)
@@ -67,9 +200,9 @@ class AdmissibilityParams:
     """Thresholds of the admissibility predicates ``A_r`` (eq. 21); lengths in mm.
 
     Scan-level: ``min_valid_density`` (fraction of the nominal host footprint that returned,
-    i.e. was not NO_RETURN; the footprint is the face shrunk by ``placement_margin_mm`` minus the
-    hole discs grown by it); ``max_clipped_fraction`` (largest fraction of that footprint
-    allowed out of the Z window).
+    i.e. was not a missing return; the footprint is the host region shrunk by
+    ``placement_margin_mm`` minus every designed feature grown by it);
+    ``max_clipped_fraction`` (largest fraction of that footprint allowed out of the Z window).
     Host plane: RANSAC inlier band ``plane_inlier_mm``; ``max_plane_rms_mm``;
     ``min_plane_support`` (inlier pixels); ``min_plane_spread_fraction`` (inlier extent over the
     face size, both axes); ``max_tilt_rad``; ``host_band_mm`` (|residual| separating the host
@@ -85,7 +218,18 @@ class AdmissibilityParams:
     Depth: ``wall_band_mm`` excluded inside the wall; ``min_floor_samples``;
     ``max_floor_mad_mm``; ``max_floor_clipped_fraction`` of BELOW_RANGE codes in the floor core.
     Flatness: ``edge_band_mm`` and ``feature_margin_mm`` exclusions; ``min_interior_coverage``;
-    ``flatness_quantile`` (lower tail of the robust peak-to-valley band).
+    ``flatness_quantile`` (lower tail of the robust peak-to-valley band; also the tails of the
+    groove-floor parallelism band).
+    Evidence window: the scan is cropped to the face grown by ``evidence_margin_mm`` (commanded
+    frame) before anything is computed; nothing outside it can be evidence of this region.
+    Depth host support: the ring ``host_ring_mm`` wide outside a recessed feature (beyond its
+    wall band) must hold valid host samples over ``min_host_ring_fraction`` of its area.
+    Grooves: components whose principal standard deviations differ by ``min_groove_aspect``
+    are typed grooves; extents are the ``extent_quantile`` / ``1 - extent_quantile`` quantiles
+    of the footprint along its axes; the floor must span ``min_floor_extent_fraction`` of the
+    floor core along both axes for parallelism.
+    Steps: the support regions end ``step_band_mm`` either side of the step boundary and need
+    valid returns over ``min_step_coverage`` of their area.
     """
 
     min_valid_density: float = 0.90
@@ -121,6 +265,14 @@ class AdmissibilityParams:
     feature_margin_mm: float = 0.5
     min_interior_coverage: float = 0.90
     flatness_quantile: float = 0.005
+    evidence_margin_mm: float = 2.5
+    host_ring_mm: float = 1.0
+    min_host_ring_fraction: float = 0.5
+    min_groove_aspect: float = 1.5
+    extent_quantile: float = 0.01
+    min_floor_extent_fraction: float = 0.8
+    step_band_mm: float = 1.0
+    min_step_coverage: float = 0.5
 
 
 @dataclass(frozen=True)

@@ -1,7 +1,15 @@
-"""Opening candidates of a scan and their association with the region's holes (eqs. 17–18)."""
+"""Opening candidates of a scan and their association with the region's features (eqs. 17–18).
+
+Every interior non-host component is a candidate, typed from its own footprint only (never from
+the specification): ``protrusion`` when most of it is raised above the host band, ``groove``
+when its principal standard deviations differ by ``min_groove_aspect`` (elongated), else
+``circular_opening``, whose contour is fitted by eq. 18. Holes and counterbores associate with
+circular openings (a counterbore at its outer contour), grooves with grooves.
+"""
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -9,37 +17,45 @@ import numpy as np
 from app.domain.metrology import failures as F
 from app.domain.metrology.association import (
     CIRCULAR_OPENING,
+    GROOVE,
     PROTRUSION,
     Candidate,
     associate,
 )
 from app.domain.metrology.drf import DatumFrame
-from app.domain.metrology.model import AdmissibilityParams, HoleGeometry, RegionGeometry
-from app.domain.metrology.operators import OpeningFit, fit_opening
-from app.domain.metrology.scan import HeightMap
+from app.domain.metrology.model import AdmissibilityParams, GrooveGeometry, RegionGeometry
+from app.domain.metrology.operators import OpeningFit, fit_opening, principal_axes
 from app.domain.metrology.segmentation import (
     Component,
     Segmentation,
     component_pixels,
     contour_points,
 )
+from app.domain.metrology.support import Keepout
+from app.domain.metrology.window import Grid
 
 
 @dataclass(frozen=True)
 class Opening:
-    """A geometrically valid opening candidate: component, DRF descriptor, fit, edge contact."""
+    """A geometrically valid opening candidate: component, DRF descriptor, fit, edge contact.
+
+    ``aspect`` is the ratio of the footprint's principal standard deviations (>= 1).
+    """
 
     component: Component
     candidate: Candidate
     fit: OpeningFit | None
     touches_map_edge: bool
+    aspect: float
 
 
 @dataclass(frozen=True)
-class LocatedHole:
-    """A hole of the region with its associated opening (if any) and location failures."""
+class LocatedFeature:
+    """A designed feature with its associated opening (if any) and location failures."""
 
-    hole: HoleGeometry
+    feature_id: str
+    basic_u_mm: float
+    basic_v_mm: float
     opening: Opening | None
     distance_mm: float | None
     failures: frozenset[str]
@@ -48,7 +64,7 @@ class LocatedHole:
 def _is_exterior(
     seg: Segmentation,
     comp: Component,
-    scan: HeightMap,
+    scan: Grid,
     frame: DatumFrame,
     region: RegionGeometry,
     tolerance_mm: float,
@@ -61,24 +77,35 @@ def _is_exterior(
     lo, hi_u, hi_v = -tolerance_mm, region.size_u_mm + tolerance_mm, region.size_v_mm + tolerance_mm
     if cu.min() >= lo and cu.max() <= hi_u and cv.min() >= lo and cv.max() <= hi_v:
         return False
-    rows, cols = component_pixels(seg, comp)
-    pu, pv = frame.to_drf(u[cols], v[rows])
-    return bool(np.any((pu < lo) | (pu > hi_u) | (pv < lo) | (pv > hi_v)))
+
+    def outside(rows: np.ndarray, cols: np.ndarray) -> bool:
+        pu, pv = frame.to_drf(u[cols], v[rows])
+        return bool(np.any((pu < lo) | (pu > hi_u) | (pv < lo) | (pv > hi_v)))
+
+    # The table ring reaches the window border far outside the face: its border pixels decide
+    # without visiting the whole component.
+    labels = seg.labels
+    nv, nu = labels.shape
+    last_row, last_col = np.full(nu, nv - 1), np.full(nv, nu - 1)
+    border_rows = np.concatenate([np.zeros(nu, int), last_row, np.arange(nv), np.arange(nv)])
+    border_cols = np.concatenate([np.arange(nu), np.arange(nu), np.zeros(nv, int), last_col])
+    on_border = labels[border_rows, border_cols] == comp.label
+    if on_border.any() and outside(border_rows[on_border], border_cols[on_border]):
+        return True
+    return outside(*component_pixels(seg, comp))
 
 
 def find_openings(
-    scan: HeightMap,
+    scan: Grid,
     seg: Segmentation,
     raised: np.ndarray,
     frame: DatumFrame,
     region: RegionGeometry,
     params: AdmissibilityParams,
 ) -> tuple[Opening, ...]:
-    """Fit every interior non-host component as a candidate (eq. 18).
+    """Type every interior non-host component and fit the circular ones (eq. 18).
 
-    A component is typed ``circular_opening`` when the host loses support there (missing or
-    recessed returns) and ``protrusion`` when most of it is raised above the host band
-    (``raised`` is the ``(Nv, Nu)`` bool mask); only the first can be associated with a hole.
+    ``raised`` is the ``(Nv, Nu)`` bool mask of samples above the host band.
     """
     u, v = scan.u_coords(), scan.v_coords()
     pitch = min(scan.meta.pitch_u_mm, scan.meta.pitch_v_mm)
@@ -89,25 +116,32 @@ def find_openings(
         if _is_exterior(seg, comp, scan, frame, region, tolerance):
             continue
         rows, cols = component_pixels(seg, comp)
-        ftype = PROTRUSION if raised[rows, cols].mean() > 0.5 else CIRCULAR_OPENING
-        points = contour_points(seg, comp, u, v)
-        du, dv = frame.to_drf(points[:, 0], points[:, 1])
-        drf_points = np.column_stack([du, dv])
+        pu, pv = frame.to_drf(u[cols], v[rows])
+        _, sd_major, sd_minor = principal_axes(pu, pv)
+        aspect = sd_major / sd_minor if sd_minor > 0.0 else math.inf
+        if raised[rows, cols].mean() > 0.5:
+            ftype = PROTRUSION
+        elif aspect >= params.min_groove_aspect:
+            ftype = GROOVE
+        else:
+            ftype = CIRCULAR_OPENING
         fit: OpeningFit | None = None
-        if len(drf_points) >= max(params.min_feature_samples, 3):
-            try:
-                fit = fit_opening(
-                    drf_points,
-                    pitch_mm=pitch,
-                    loss_scale_mm=params.circle_loss_scale_mm,
-                    inlier_mm=params.circle_inlier_mm,
-                )
-            except ValueError:
-                fit = None
+        if ftype == CIRCULAR_OPENING:
+            points = contour_points(seg, comp, u, v)
+            du, dv = frame.to_drf(points[:, 0], points[:, 1])
+            if len(points) >= max(params.min_feature_samples, 3):
+                try:
+                    fit = fit_opening(
+                        np.column_stack([du, dv]),
+                        pitch_mm=pitch,
+                        loss_scale_mm=params.circle_loss_scale_mm,
+                        inlier_mm=params.circle_inlier_mm,
+                    )
+                except ValueError:
+                    fit = None
         if fit is not None:
             centre = (fit.circle.center_u_mm, fit.circle.center_v_mm)
         else:
-            pu, pv = frame.to_drf(u[cols], v[rows])
             centre = (float(pu.mean()), float(pv.mean()))
         openings.append(
             Opening(
@@ -115,13 +149,14 @@ def find_openings(
                 candidate=Candidate(ftype, float(centre[0]), float(centre[1])),
                 fit=fit,
                 touches_map_edge=comp.touches(scan.shape, margin_px),
+                aspect=float(aspect),
             )
         )
     return tuple(openings)
 
 
 def footprint_truncated(
-    scan: HeightMap,
+    scan: Grid,
     frame: DatumFrame,
     center_u_mm: float,
     center_v_mm: float,
@@ -142,17 +177,20 @@ def footprint_truncated(
     )
 
 
-def locate_hole(
-    hole: HoleGeometry,
+def locate_circular(
+    feature_id: str,
+    center_u_mm: float,
+    center_v_mm: float,
+    radius_mm: float,
     openings: tuple[Opening, ...],
-    scan: HeightMap,
+    scan: Grid,
     frame: DatumFrame,
     params: AdmissibilityParams,
-) -> LocatedHole:
-    """Associate ``hole`` with an opening by basic location only (eq. 17)."""
+) -> LocatedFeature:
+    """Associate a hole or counterbore (basic centre, outer radius) with an opening (eq. 17)."""
     result = associate(
-        hole.center_u_mm,
-        hole.center_v_mm,
+        center_u_mm,
+        center_v_mm,
         CIRCULAR_OPENING,
         [o.candidate for o in openings],
         params.association_radius_mm,
@@ -161,11 +199,85 @@ def locate_hole(
     # An ambiguous association selects nothing: no value may be attributed to either candidate.
     chosen = result.index if not result.failures else None
     opening = openings[chosen] if chosen is not None else None
-    reach = hole.radius_mm + params.association_radius_mm
+    reach = radius_mm + params.association_radius_mm
     if footprint_truncated(
-        scan, frame, hole.center_u_mm, hole.center_v_mm, reach, reach, params.boundary_margin_mm
+        scan, frame, center_u_mm, center_v_mm, reach, reach, params.boundary_margin_mm
     ):
         failures.add(F.BOUNDARY_CONTACT)
     if opening is not None and opening.touches_map_edge:
         failures.add(F.BOUNDARY_CONTACT)
-    return LocatedHole(hole, opening, result.distance_mm, frozenset(failures))
+    return LocatedFeature(
+        feature_id, center_u_mm, center_v_mm, opening, result.distance_mm, frozenset(failures)
+    )
+
+
+def groove_neighbourhood(groove: GrooveGeometry, params: AdmissibilityParams) -> Keepout:
+    """``N_r`` of a groove: its basic footprint grown by ``association_radius_mm``."""
+    grow = params.association_radius_mm
+    return Keepout(
+        groove.center_u_mm,
+        groove.center_v_mm,
+        0.5 * groove.length_mm + grow,
+        0.5 * groove.width_mm + grow,
+        math.radians(groove.angle_deg),
+        round=False,
+    )
+
+
+def locate_groove(
+    groove: GrooveGeometry,
+    openings: tuple[Opening, ...],
+    scan: Grid,
+    frame: DatumFrame,
+    params: AdmissibilityParams,
+) -> LocatedFeature:
+    """Associate a groove with the one groove candidate inside its ``N_r`` (eq. 17).
+
+    Every non-protrusion piece whose centre lies in ``N_r`` counts: several pieces, or one
+    that is not elongated, mean the footprint is not one connected component there.
+    """
+    hood = groove_neighbourhood(groove, params)
+    pieces = [
+        o
+        for o in openings
+        if o.candidate.ftype != PROTRUSION
+        and bool(
+            hood.contains(np.asarray(o.candidate.center_u_mm), np.asarray(o.candidate.center_v_mm))
+        )
+    ]
+    failures: set[str] = set()
+    opening = None
+    distance = None
+    if not pieces:
+        failures.add(F.NO_CANDIDATE)
+    elif len(pieces) > 1 or pieces[0].candidate.ftype != GROOVE:
+        failures.add(F.GROOVE_TRUNCATED)
+    else:
+        opening = pieces[0]
+        distance = math.hypot(
+            opening.candidate.center_u_mm - groove.center_u_mm,
+            opening.candidate.center_v_mm - groove.center_v_mm,
+        )
+        if opening.touches_map_edge:
+            failures.update({F.GROOVE_TRUNCATED, F.BOUNDARY_CONTACT})
+    angle = math.radians(groove.angle_deg)
+    reach_u = abs(math.cos(angle)) * hood.half_u_mm + abs(math.sin(angle)) * hood.half_v_mm
+    reach_v = abs(math.sin(angle)) * hood.half_u_mm + abs(math.cos(angle)) * hood.half_v_mm
+    if footprint_truncated(
+        scan,
+        frame,
+        groove.center_u_mm,
+        groove.center_v_mm,
+        reach_u,
+        reach_v,
+        params.boundary_margin_mm,
+    ):
+        failures.add(F.BOUNDARY_CONTACT)
+    return LocatedFeature(
+        groove.feature_id,
+        groove.center_u_mm,
+        groove.center_v_mm,
+        opening,
+        distance,
+        frozenset(failures),
+    )

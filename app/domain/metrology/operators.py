@@ -13,6 +13,7 @@ import numpy as np
 from app.domain.metrology.fit import CircleFit, fit_circle, fit_plane
 
 _PLANE_FIT_SAMPLES = 200_000
+_TAIL_SUBSAMPLE = 16
 
 
 @dataclass(frozen=True)
@@ -41,6 +42,49 @@ class FlatnessResult:
     flatness_mm: float
     rms_mm: float
     n_samples: int
+
+
+def _order_statistics(x: np.ndarray, ks: tuple[int, int], lower: bool) -> tuple[float, float]:
+    """The ``ks`` order statistics of ``x`` from one tail, partitioning only that tail.
+
+    A threshold from an even subsample brackets the tail; when the bracket holds enough values
+    the answer is exact (it holds the ``k``-th smallest iff it holds at least ``k + 1`` values),
+    else the whole array is partitioned.
+    """
+    n = len(x)
+    depth = ks[1] if lower else n - 1 - ks[0]
+    sub = x[::_TAIL_SUBSAMPLE]
+    if depth < n // 8 and len(sub) > 64:
+        pick = min(len(sub) - 1, 2 * (depth // _TAIL_SUBSAMPLE) + 8)
+        if lower:
+            tail = x[x <= np.partition(sub, pick)[pick]]
+        else:
+            tail = x[x >= np.partition(sub, len(sub) - 1 - pick)[len(sub) - 1 - pick]]
+        if len(tail) > depth:
+            offset = 0 if lower else n - len(tail)
+            local = np.partition(tail, [ks[0] - offset, ks[1] - offset])
+            return float(local[ks[0] - offset]), float(local[ks[1] - offset])
+    full = np.partition(x, list(ks))
+    return float(full[ks[0]]), float(full[ks[1]])
+
+
+def tail_quantiles(x: np.ndarray, quantile: float) -> tuple[float, float]:
+    """``(Q_q, Q_{1-q})`` of ``(K,)`` values, equal to ``np.quantile`` (linear interpolation).
+
+    Only the two tails are partitioned, which matters on millions of host samples.
+    """
+    x = np.asarray(x, dtype=np.float64).ravel()
+    n = len(x)
+    if n == 0:
+        raise ValueError("tail_quantiles: needs samples")
+    out = []
+    for q, lower in ((quantile, True), (1.0 - quantile, False)):
+        position = q * (n - 1)
+        k = int(np.floor(position))
+        k1 = min(k + 1, n - 1)
+        low, high = _order_statistics(x, (k, k1), lower)
+        out.append(low + (position - k) * (high - low))
+    return out[0], out[1]
 
 
 def arc_statistics(points: np.ndarray, circle: CircleFit, pitch_mm: float) -> tuple[float, float]:
@@ -103,9 +147,89 @@ def flatness_band(
     stride = max(1, len(u) // _PLANE_FIT_SAMPLES)
     plane = fit_plane(u[::stride], v[::stride], w[::stride])
     residual = (w - plane.evaluate(u, v)) * plane.normal_w
-    low, high = np.quantile(residual, [quantile, 1.0 - quantile])
+    low, high = tail_quantiles(residual, quantile)
     return FlatnessResult(
         flatness_mm=float(high - low),
         rms_mm=float(np.sqrt(np.mean(residual * residual))),
         n_samples=len(residual),
     )
+
+
+def principal_axes(u_mm: np.ndarray, v_mm: np.ndarray) -> tuple[float, float, float]:
+    """Principal axes of a footprint's ``(K,)`` sample positions (DRF mm).
+
+    Returns the major-axis angle from +u (rad, in ``(-pi/2, pi/2]``) and the standard
+    deviations along the major and minor axes (mm).
+    """
+    u, v = np.asarray(u_mm, dtype=np.float64), np.asarray(v_mm, dtype=np.float64)
+    if len(u) < 2:
+        return 0.0, 0.0, 0.0
+    du, dv = u - u.mean(), v - v.mean()
+    suu, svv, suv = float(du @ du) / len(u), float(dv @ dv) / len(u), float(du @ dv) / len(u)
+    angle = 0.5 * float(np.arctan2(2.0 * suv, suu - svv))
+    spread = float(np.hypot(0.5 * (suu - svv), suv))
+    mean = 0.5 * (suu + svv)
+    if angle <= -0.5 * np.pi:
+        angle += np.pi
+    return angle, float(np.sqrt(mean + spread)), float(np.sqrt(max(mean - spread, 0.0)))
+
+
+def quantile_extent(x_mm: np.ndarray, quantile: float) -> tuple[float, float]:
+    """Support ``[a, b]`` of ``(K,)`` samples uniform along an axis, from two quantiles (mm).
+
+    ``Q_q = a + q (b - a)`` and ``Q_{1-q} = b - q (b - a)`` for a uniform density, so trimming
+    ``q`` of each tail (robust to stray pixels) costs no bias on a rectangular footprint.
+    """
+    if not 0.0 <= quantile < 0.5:
+        raise ValueError("quantile_extent: quantile must lie in [0, 0.5)")
+    x = np.asarray(x_mm, dtype=np.float64).ravel()
+    if len(x) == 0:
+        raise ValueError("quantile_extent: needs samples")
+    low, high = np.quantile(x, [quantile, 1.0 - quantile])
+    length = float(high - low) / (1.0 - 2.0 * quantile)
+    start = float(low) - quantile * length
+    return start, start + length
+
+
+def coaxiality(outer_u_mm: float, outer_v_mm: float, inner_u_mm: float, inner_v_mm: float) -> float:
+    """Projected coaxiality: twice the DRF-plane distance between the two fitted centres, mm."""
+    return 2.0 * float(np.hypot(outer_u_mm - inner_u_mm, outer_v_mm - inner_v_mm))
+
+
+def height_band(w_mm: np.ndarray, quantile: float) -> float:
+    """Robust peak-to-valley ``Q_{1-q} - Q_q`` of ``(K,)`` heights (mm), no plane removed.
+
+    Groove-floor parallelism: the floor's heights relative to the host plane (datum A).
+    """
+    if not 0.0 <= quantile < 0.5:
+        raise ValueError("height_band: quantile must lie in [0, 0.5)")
+    w = np.asarray(w_mm, dtype=np.float64).ravel()
+    if len(w) == 0:
+        raise ValueError("height_band: needs samples")
+    low, high = tail_quantiles(w, quantile)
+    return float(high - low)
+
+
+def step_height(host_w_mm: np.ndarray, tread_w_mm: np.ndarray) -> float:
+    """Step height: ``|Q_0.50(host) - Q_0.50(tread)|`` of two support regions' heights (mm)."""
+    host, tread = np.asarray(host_w_mm).ravel(), np.asarray(tread_w_mm).ravel()
+    if len(host) == 0 or len(tread) == 0:
+        raise ValueError("step_height: needs samples on both support regions")
+    return abs(float(np.median(host)) - float(np.median(tread)))
+
+
+def robust_max_depth(depth_mm: np.ndarray) -> float:
+    """Largest depth held by a whole 3 × 3 patch: ``max`` of the 3 × 3 grey erosion, >= 0 (mm).
+
+    ``depth_mm`` ``(Nv, Nu)`` is the depth below the host plane, ``-inf`` where a sample is not
+    eligible (missing, designed feature, edge band), so a patch touching one is ignored. A
+    single spike or dropout cannot set the value; on an undented face it is the deepest level
+    the noise reaches over a whole patch (about one noise sigma), never negative.
+    """
+    d = np.asarray(depth_mm)
+    if d.ndim != 2 or d.shape[0] < 3 or d.shape[1] < 3:
+        return 0.0
+    rows = np.minimum(np.minimum(d[:-2], d[1:-1]), d[2:])
+    patch = np.minimum(np.minimum(rows[:, :-2], rows[:, 1:-1]), rows[:, 2:])
+    deepest = float(patch.max())
+    return max(deepest, 0.0) if np.isfinite(deepest) else 0.0

@@ -13,11 +13,12 @@ from dataclasses import dataclass
 import numpy as np
 
 from app.domain.metrology.fit import PlaneCoefficients, fit_plane
-from app.domain.metrology.scan import HeightMap
+from app.domain.metrology.window import Grid
 
 _RANSAC_SEED = 0x5EED
 _RANSAC_ITERATIONS = 128
 _RANSAC_SAMPLES = 40_000
+_RANSAC_SCORE_SAMPLES = 5_000
 
 
 @dataclass(frozen=True)
@@ -76,73 +77,155 @@ class HeightPopulations:
 
 
 def _ransac(u: np.ndarray, v: np.ndarray, w: np.ndarray, inlier_mm: float) -> np.ndarray:
-    """Inlier mask of the best of a fixed number of 3-point planes (seeded, deterministic)."""
+    """Inlier mask of the best of a fixed number of 3-point planes (seeded, deterministic).
+
+    Hypotheses are scored together on an even subset of at most ``_RANSAC_SCORE_SAMPLES``
+    samples (a ``(hypotheses, samples)`` residual matrix); the winner's inliers are then taken
+    over all samples.
+    """
     rng = np.random.default_rng(_RANSAC_SEED)
     picks = rng.integers(0, len(u), size=(_RANSAC_ITERATIONS, 3))
     p = np.stack([u[picks], v[picks], w[picks]], axis=-1)
     normals = np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0])
     usable = np.abs(normals[:, 2]) > 1e-9 * np.linalg.norm(normals, axis=1) + 1e-15
-    best = np.zeros(len(u), dtype=bool)
-    for index in np.flatnonzero(usable):
-        nu, nv, nw = normals[index]
-        a, b = -nu / nw, -nv / nw
-        c = p[index, 0, 2] - a * p[index, 0, 0] - b * p[index, 0, 1]
-        inliers = np.abs(w - (a * u + b * v + c)) <= inlier_mm
-        if inliers.sum() > best.sum():
-            best = inliers
-    return best
+    if not usable.any():
+        return np.zeros(len(u), dtype=bool)
+    n = normals[usable]
+    a, b = -n[:, 0] / n[:, 2], -n[:, 1] / n[:, 2]
+    c = p[usable, 0, 2] - a * p[usable, 0, 0] - b * p[usable, 0, 1]
+    stride = max(1, len(u) // _RANSAC_SCORE_SAMPLES)
+    su, sv, sw = u[::stride], v[::stride], w[::stride]
+    model = a[:, None] * su[None, :] + b[:, None] * sv[None, :] + c[:, None]
+    scores = np.count_nonzero(np.abs(sw[None, :] - model) <= inlier_mm, axis=1)
+    best = int(np.argmax(scores))
+    return np.abs(w - (a[best] * u + b[best] * v + c[best])) <= inlier_mm
 
 
-def fit_host_plane(
-    scan: HeightMap, *, inlier_mm: float, size_u_mm: float, size_v_mm: float
-) -> HostPlane:
-    """RANSAC host plane on a spatially uniform subsample of valid samples, refitted on inliers.
-
-    ``inlier_mm`` is the absolute residual band of the host; the spread fractions are the
-    1–99 % inlier extents over the face size ``size_u_mm`` × ``size_v_mm``.
-    """
-    nv, nu = scan.shape
-    stride = max(1, int(np.ceil(np.sqrt(nv * nu / _RANSAC_SAMPLES))))
-    sub_w = scan.height[::stride, ::stride]
-    sub_u, sub_v = np.meshgrid(scan.u_coords()[::stride], scan.v_coords()[::stride])
-    keep = np.isfinite(sub_w)
-    u, v, w = sub_u[keep], sub_v[keep], sub_w[keep]
+def _refine(
+    u: np.ndarray, v: np.ndarray, w: np.ndarray, inlier_mm: float
+) -> tuple[PlaneCoefficients, np.ndarray] | None:
+    """RANSAC, then two least-squares refits on the inliers of the previous plane."""
     if len(u) < 3:
-        return HostPlane(None, 0, float("inf"), 0.0, 0.0)
+        return None
     inliers = _ransac(u, v, w, inlier_mm)
     if inliers.sum() < 3:
-        return HostPlane(None, 0, float("inf"), 0.0, 0.0)
+        return None
     plane = fit_plane(u[inliers], v[inliers], w[inliers])
     for _ in range(2):
         inliers = np.abs(w - plane.evaluate(u, v)) <= inlier_mm
         if inliers.sum() < 3:
-            return HostPlane(None, 0, float("inf"), 0.0, 0.0)
+            return None
         plane = fit_plane(u[inliers], v[inliers], w[inliers])
-    residual = scan.height - plane.evaluate(scan.u_coords()[None, :], scan.v_coords()[:, None])
-    full = np.abs(np.nan_to_num(residual, nan=np.inf)) <= inlier_mm
-    n_full = int(full.sum())
-    rms = float(np.sqrt(np.mean(residual[full] ** 2))) * plane.normal_w if n_full else float("inf")
-    iu, iv = u[inliers], v[inliers]
-    spread_u = float(np.subtract(*np.percentile(iu, [99, 1]))) / size_u_mm
-    spread_v = float(np.subtract(*np.percentile(iv, [99, 1]))) / size_v_mm
+    return plane, inliers
+
+
+def residual_map(grid: Grid, plane: PlaneCoefficients) -> np.ndarray:
+    """``(Nv, Nu)`` vertical residual ``w - (a u + b v + c)`` (mm, NaN where invalid)."""
+    u, v = grid.u_coords(), grid.v_coords()
+    residual = np.subtract(grid.height, (plane.a * u + plane.c)[None, :])
+    residual -= (plane.b * v)[:, None]
+    return residual
+
+
+def _plane_statistics(
+    residual: np.ndarray,
+    plane: PlaneCoefficients,
+    inlier_mm: float,
+    sample_u: np.ndarray,
+    sample_v: np.ndarray,
+    size_u_mm: float,
+    size_v_mm: float,
+) -> HostPlane:
+    full = np.abs(residual) <= inlier_mm
+    n_full = int(np.count_nonzero(full))
+    inside = np.where(full, residual, 0.0).ravel()
+    rms = float(np.sqrt(inside @ inside / n_full)) * plane.normal_w if n_full else float("inf")
+    spread_u = float(np.subtract(*np.percentile(sample_u, [99, 1]))) / size_u_mm
+    spread_v = float(np.subtract(*np.percentile(sample_v, [99, 1]))) / size_v_mm
     return HostPlane(plane, n_full, rms, spread_u, spread_v)
 
 
+def _samples(grid: Grid, support: np.ndarray | None) -> tuple[np.ndarray, ...]:
+    """Valid support samples on an even sub-grid of at most ``_RANSAC_SAMPLES`` points."""
+    nv, nu = grid.shape
+    count = nv * nu if support is None else max(int(np.count_nonzero(support)), 1)
+    stride = max(1, int(np.ceil(np.sqrt(count / _RANSAC_SAMPLES))))
+    sub_w = grid.height[::stride, ::stride]
+    keep = np.isfinite(sub_w)
+    if support is not None:
+        keep &= support[::stride, ::stride]
+    rows, cols = np.nonzero(keep)
+    return grid.u_coords()[::stride][cols], grid.v_coords()[::stride][rows], sub_w[rows, cols]
+
+
+_NO_PLANE = HostPlane(None, 0, float("inf"), 0.0, 0.0)
+
+
+def fit_host_plane(
+    scan: Grid,
+    *,
+    inlier_mm: float,
+    size_u_mm: float,
+    size_v_mm: float,
+    support: np.ndarray | None = None,
+) -> HostPlane:
+    """RANSAC host plane on a spatially uniform subsample of valid samples, refitted on inliers.
+
+    ``support`` ``(Nv, Nu)`` bool restricts the samples to where the host is expected (designed
+    features, lower treads and the face edges excluded); None uses every valid sample.
+    ``inlier_mm`` is the absolute residual band of the host; the spread fractions are the
+    1–99 % inlier extents over the host size ``size_u_mm`` × ``size_v_mm``.
+    """
+    plane, _ = reconstruct(
+        scan,
+        inlier_mm=inlier_mm,
+        host_band_mm=inlier_mm,
+        size_u_mm=size_u_mm,
+        size_v_mm=size_v_mm,
+        support=support,
+    )
+    return plane
+
+
+def reconstruct(
+    grid: Grid,
+    *,
+    inlier_mm: float,
+    host_band_mm: float,
+    size_u_mm: float,
+    size_v_mm: float,
+    support: np.ndarray | None = None,
+) -> tuple[HostPlane, HeightPopulations]:
+    """Host plane (as :func:`fit_host_plane`) and the height populations, one residual pass."""
+    u, v, w = _samples(grid, support)
+    refined = _refine(u, v, w, inlier_mm)
+    if refined is None:
+        return _NO_PLANE, separate_populations(grid, None, host_band_mm)
+    plane, inliers = refined
+    residual = residual_map(grid, plane)
+    host = _plane_statistics(
+        residual, plane, inlier_mm, u[inliers], v[inliers], size_u_mm, size_v_mm
+    )
+    return host, _populations(grid, residual, host_band_mm)
+
+
+def _populations(grid: Grid, residual: np.ndarray, host_band_mm: float) -> HeightPopulations:
+    # Comparisons with NaN are False, so invalid samples fall in no population.
+    return HeightPopulations(
+        residual=residual,
+        valid=np.isfinite(grid.height),
+        host=np.abs(residual) <= host_band_mm,
+        recessed=residual < -host_band_mm,
+        raised=residual > host_band_mm,
+    )
+
+
 def separate_populations(
-    scan: HeightMap, plane: PlaneCoefficients | None, host_band_mm: float
+    scan: Grid, plane: PlaneCoefficients | None, host_band_mm: float
 ) -> HeightPopulations:
     """Subtract the host plane from the valid cells and split host / recessed / raised samples."""
-    valid = np.isfinite(scan.height)
     if plane is None:
         residual = np.full(scan.shape, np.nan)
     else:
-        u, v = scan.u_coords()[None, :], scan.v_coords()[:, None]
-        residual = scan.height - plane.evaluate(u, v)
-    filled = np.nan_to_num(residual, nan=0.0)
-    known = valid & np.isfinite(residual)
-    host = known & (np.abs(filled) <= host_band_mm)
-    recessed = known & (filled < -host_band_mm)
-    raised = known & (filled > host_band_mm)
-    return HeightPopulations(
-        residual=residual, valid=valid, host=host, recessed=recessed, raised=raised
-    )
+        residual = residual_map(scan, plane)
+    return _populations(scan, residual, host_band_mm)

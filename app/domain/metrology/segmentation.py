@@ -82,6 +82,33 @@ def component_mask(
     return segmentation.labels[r0:r1, c0:c1] == component.label, r0, c0
 
 
+def boundary_points(
+    inside: np.ndarray,
+    outside: np.ndarray,
+    origin: tuple[int, int],
+    u_coords: np.ndarray,
+    v_coords: np.ndarray,
+) -> np.ndarray:
+    """``(N, 2)`` (u, v) mm midway between 4-neighbour pixel pairs, one ``inside``, one ``outside``.
+
+    ``inside`` and ``outside`` are bool crops of the map whose first pixel is ``origin``
+    (row, col); ``u_coords`` ``(Nu,)`` and ``v_coords`` ``(Nv,)`` are the map's column and row
+    positions, so a non-uniform sweep axis places every point where it was sampled.
+    """
+    r0, c0 = origin
+    across = (inside[:, :-1] & outside[:, 1:]) | (outside[:, :-1] & inside[:, 1:])
+    along = (inside[:-1, :] & outside[1:, :]) | (outside[:-1, :] & inside[1:, :])
+    rows_h, cols_h = np.nonzero(across)
+    rows_v, cols_v = np.nonzero(along)
+    cols = c0 + cols_h
+    rows = r0 + rows_v
+    u_h = 0.5 * (u_coords[cols] + u_coords[cols + 1])
+    v_h = v_coords[r0 + rows_h]
+    u_v = u_coords[c0 + cols_v]
+    v_v = 0.5 * (v_coords[rows] + v_coords[rows + 1])
+    return np.column_stack([np.concatenate([u_h, u_v]), np.concatenate([v_h, v_v])])
+
+
 def contour_points(
     segmentation: Segmentation,
     component: Component,
@@ -94,15 +121,7 @@ def contour_points(
     against the map edge are not contour points: the map edge is not the host.
     """
     inside, r0, c0 = component_mask(segmentation, component)
-    rows_h, cols_h = np.nonzero(inside[:, :-1] != inside[:, 1:])
-    rows_v, cols_v = np.nonzero(inside[:-1, :] != inside[1:, :])
-    cols = c0 + cols_h
-    rows = r0 + rows_v
-    u_h = 0.5 * (u_coords[cols] + u_coords[cols + 1])
-    v_h = v_coords[r0 + rows_h]
-    u_v = u_coords[c0 + cols_v]
-    v_v = 0.5 * (v_coords[rows] + v_coords[rows + 1])
-    return np.column_stack([np.concatenate([u_h, u_v]), np.concatenate([v_h, v_v])])
+    return boundary_points(inside, ~inside, (r0, c0), u_coords, v_coords)
 
 
 def component_pixels(

@@ -51,16 +51,34 @@ class Region(_Frozen):
     signature: Signature = Signature()
 
 
+FeatureType = Literal["hole", "counterbore", "groove", "step"]
+
+
 class Feature(_Frozen):
-    """A designed feature on a region; `center_*` are basic locations in the region frame."""
+    """A designed feature on a region; `center_*` are basic locations in the region frame.
+
+    hole: diameter_mm, depth_mm (None = through). counterbore: outer_diameter_mm and
+    seat_depth_mm of the seat, diameter_mm and depth_mm of the inner bore (depths from the host
+    surface; depth None = through). groove: length_mm x width_mm footprint, major axis at
+    angle_deg from +u, depth_mm. step: the region beyond `boundary_mm` along `axis` is a lower
+    tread `height_mm` below the host.
+    """
 
     id: Identifier
-    type: Literal["hole"]
+    type: FeatureType
     region: Identifier
-    center_u_mm: float
-    center_v_mm: float
-    diameter_mm: PositiveMm
+    center_u_mm: float | None = None
+    center_v_mm: float | None = None
+    diameter_mm: PositiveMm | None = None
     depth_mm: PositiveMm | None = None
+    outer_diameter_mm: PositiveMm | None = None
+    seat_depth_mm: PositiveMm | None = None
+    length_mm: PositiveMm | None = None
+    width_mm: PositiveMm | None = None
+    angle_deg: float = Field(default=0.0, ge=-180, le=180)
+    axis: Literal["u", "v"] | None = None
+    boundary_mm: PositiveMm | None = None
+    height_mm: PositiveMm | None = None
 
 
 class Datum(_Frozen):
@@ -72,16 +90,36 @@ class Datum(_Frozen):
     edge: Literal["v_min", "u_min"] | None = None
 
 
-Characteristic = Literal["diameter", "depth", "true_position", "flatness"]
+Characteristic = Literal[
+    "diameter", "depth", "true_position", "flatness", "outer_diameter", "inner_diameter",
+    "seat_depth", "inner_depth", "coaxiality", "groove_length", "groove_width", "groove_depth",
+    "parallelism", "step_height", "defect_depth", "consistency", "spacing",
+]
+FEATURE_CHARACTERISTICS: dict[str, frozenset[str]] = {
+    "hole": frozenset({"diameter", "depth", "true_position"}),
+    "counterbore": frozenset({"outer_diameter", "inner_diameter", "seat_depth", "inner_depth",
+                              "coaxiality", "true_position"}),
+    "groove": frozenset({"groove_length", "groove_width", "groove_depth", "parallelism"}),
+    "step": frozenset({"step_height"}),
+}
+REGION_CHARACTERISTICS = frozenset({"flatness", "defect_depth"})
+RELATION_CHARACTERISTICS = frozenset({"consistency", "spacing"})
+UPPER_LIMIT_CHARACTERISTICS = frozenset({"true_position", "flatness", "coaxiality", "parallelism",
+                                         "defect_depth", "consistency"})
 
 
 class Requirement(_Frozen):
-    """A leaf requirement r in R_all: bilateral (eq. 20) or upper limit (eq. 21)."""
+    """A leaf requirement r in R_all: bilateral (eq. 20) or upper limit (eq. 21).
+
+    A relation (consistency, spacing) names the two requirements it relates instead of a
+    region: it is evaluated from their admitted records, and its regions are theirs.
+    """
 
     id: Identifier
     characteristic: Characteristic
-    region: Identifier
+    region: Identifier | None = None
     feature: Identifier | None = None
+    relates: tuple[Identifier, ...] = ()
     nominal_mm: float | None = None
     tolerance_mm: Annotated[float, Field(gt=0, lt=1000)] | None = None
     upper_limit_mm: Annotated[float, Field(gt=0, lt=1000)] | None = None

@@ -4,32 +4,17 @@ from __future__ import annotations
 
 import hashlib
 import json
-from collections.abc import Iterable, Mapping
-from dataclasses import dataclass
+from collections.abc import Mapping
 from typing import Any
 
 from pydantic import ValidationError
 
+from app.domain.spec.checks import check_feature, check_requirement
 from app.domain.spec.model import Specification
+from app.domain.spec.validate_types import SpecError, SpecificationInvalid
 
-
-@dataclass(frozen=True)
-class SpecError:
-    """One problem in a specification document."""
-
-    path: str
-    message: str
-    identifier: str | None = None
-
-
-class SpecificationInvalid(ValueError):
-    """The document is not a valid specification; `errors` lists every problem found."""
-
-    def __init__(self, errors: Iterable[SpecError]) -> None:
-        self.errors = tuple(errors)
-        first = self.errors[0] if self.errors else SpecError("", "invalid")
-        more = f" (and {len(self.errors) - 1} more)" if len(self.errors) > 1 else ""
-        super().__init__(f"{first.path}: {first.message}{more}")
+__all__ = ["SpecError", "SpecificationInvalid", "canonical_json", "check_references",
+           "parse_specification", "revision"]
 
 
 def _loc_path(loc: tuple[int | str, ...]) -> str:
@@ -104,74 +89,6 @@ def _concept_cycles(spec: Specification) -> list[SpecError]:
         if c.id not in state:
             visit(c.id, [c.id])
     return errors
-
-
-def _check_requirement(spec: Specification, i: int, errors: list[SpecError]) -> None:
-    r = spec.requirements[i]
-    p = f"requirements[{i}]"
-    regions = {g.id for g in spec.regions}
-    features = {f.id: f for f in spec.features}
-    datums = {d.id: d for d in spec.datums}
-    if r.region not in regions:
-        errors.append(SpecError(f"{p}.region", f"unknown region '{r.region}'", r.region))
-    if r.characteristic in ("diameter", "depth", "true_position"):
-        feat = features.get(r.feature or "")
-        if r.feature is None:
-            errors.append(SpecError(f"{p}.feature", f"{r.characteristic} needs a feature", r.id))
-        elif feat is None:
-            errors.append(SpecError(f"{p}.feature", f"unknown feature '{r.feature}'", r.feature))
-        else:
-            if feat.region != r.region:
-                errors.append(
-                    SpecError(
-                        f"{p}.feature",
-                        f"feature '{feat.id}' lies on region '{feat.region}', not on '{r.region}'",
-                        feat.id,
-                    )
-                )
-            if r.characteristic == "depth" and feat.depth_mm is None:
-                errors.append(
-                    SpecError(
-                        f"{p}.characteristic",
-                        f"depth of through hole '{feat.id}' is undefined",
-                        feat.id,
-                    )
-                )
-    elif r.feature is not None:
-        errors.append(
-            SpecError(f"{p}.feature", "flatness applies to a region, not a feature", r.id)
-        )
-    bilateral = r.characteristic in ("diameter", "depth")
-    if bilateral and (r.nominal_mm is None or r.tolerance_mm is None or r.upper_limit_mm):
-        errors.append(
-            SpecError(
-                p, f"{r.characteristic} needs nominal_mm and tolerance_mm (bilateral, eq. 20)", r.id
-            )
-        )
-    if not bilateral and (r.upper_limit_mm is None or r.nominal_mm is not None):
-        errors.append(SpecError(p, f"{r.characteristic} needs upper_limit_mm only (eq. 21)", r.id))
-    for j, d in enumerate(r.datums):
-        if d not in datums:
-            errors.append(SpecError(f"{p}.datums[{j}]", f"unknown datum '{d}'", d))
-        elif datums[d].region != r.region:
-            errors.append(
-                SpecError(
-                    f"{p}.datums[{j}]",
-                    f"datum '{d}' is on region '{datums[d].region}'; "
-                    "single-sided acquisition needs the frame on the scanned region",
-                    d,
-                )
-            )
-    if r.characteristic == "true_position":
-        kinds = [(datums[d].primitive, datums[d].edge) for d in r.datums if d in datums]
-        if kinds != [("plane", None), ("edge", "v_min"), ("edge", "u_min")]:
-            errors.append(
-                SpecError(
-                    f"{p}.datums",
-                    "true position needs a frame plane | edge v_min | edge u_min",
-                    r.id,
-                )
-            )
 
 
 def _check_presentation(spec: Specification, errors: list[SpecError]) -> None:
@@ -267,25 +184,8 @@ def check_references(spec: Specification) -> list[SpecError]:
                 )
     errors += _concept_cycles(spec)
     regions = {g.id: g for g in spec.regions}
-    for i, f in enumerate(spec.features):
-        reg = regions.get(f.region)
-        if reg is None:
-            errors.append(
-                SpecError(f"features[{i}].region", f"unknown region '{f.region}'", f.region)
-            )
-            continue
-        rad = f.diameter_mm / 2
-        if not (
-            rad <= f.center_u_mm <= reg.size_u_mm - rad
-            and rad <= f.center_v_mm <= reg.size_v_mm - rad
-        ):
-            errors.append(
-                SpecError(
-                    f"features[{i}]",
-                    f"feature '{f.id}' does not fit inside region '{reg.id}'",
-                    f.id,
-                )
-            )
+    for i in range(len(spec.features)):
+        check_feature(spec, i, errors)
     for i, d in enumerate(spec.datums):
         if d.region not in regions:
             errors.append(
@@ -296,6 +196,6 @@ def check_references(spec: Specification) -> list[SpecError]:
                 SpecError(f"datums[{i}].edge", "an edge datum (only) names its edge", d.id)
             )
     for i in range(len(spec.requirements)):
-        _check_requirement(spec, i, errors)
+        check_requirement(spec, i, errors)
     _check_presentation(spec, errors)
     return errors

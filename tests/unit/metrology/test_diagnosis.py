@@ -57,6 +57,16 @@ def test_admitted_records_are_admitted_whatever_their_value() -> None:
         ((F.TILT_RESIDUAL,), {}, "repeat", 0.0),
         ((F.FIT_RESIDUAL, F.ARC_COVERAGE), {}, "repeat", 0.0),
         ((F.Z_CLIPPED_BELOW, F.BOUNDARY_CONTACT, F.LOW_DENSITY), {}, "larger_z_range", 0.0),
+        ((F.HOST_SUPPORT,), {}, "exposure", 0.0),
+        ((F.STEP_SUPPORT,), {}, "exposure", 0.0),
+        ((F.COUNTERBORE_LEVELS,), {}, "exposure", 0.0),
+        ((F.FLOOR_EXTENT,), {}, "exposure", 0.0),
+        ((F.FLOOR_FIT,), {}, "repeat", 0.0),
+        ((F.NESTED_FIT,), {}, "repeat", 0.0),
+        ((F.CONTOUR_OPEN, F.NESTED_FIT), {}, "exposure", 0.0),
+        ((F.COUNTERBORE_LEVELS, F.NESTED_FIT, F.ARC_COVERAGE), {}, "exposure", 0.0),
+        ((F.GROOVE_TRUNCATED, F.BOUNDARY_CONTACT), {}, "widen_patch", 0.0),
+        ((F.STEP_SUPPORT, F.Z_CLIPPED_BELOW), {"host_level_mm": 0.0}, "larger_z_range", 0.0),
     ],
 )
 def test_targeted_fix_for_each_failure(
@@ -78,7 +88,13 @@ def test_what_this_configuration_cannot_show_needs_a_change_of_access(
         assert diagnosis.kind == "CHANGE_ACCESS" and diagnosis.fix is None
 
 
-@pytest.mark.parametrize("failures", [(F.AMBIGUOUS_ASSOCIATION,), (F.NO_FLOOR,)])
+def test_an_unobserved_recess_floor_asks_for_the_reverse_sweep() -> None:
+    diagnosis = diagnose(_result(_record(F.NO_FLOOR)), reacquire_budget_left=2)
+    assert diagnosis.kind == "REACQUIRE" and diagnosis.fix is not None
+    assert diagnosis.fix.kind == "second_direction"
+
+
+@pytest.mark.parametrize("failures", [(F.AMBIGUOUS_ASSOCIATION,), (F.GROOVE_TRUNCATED,)])
 def test_what_no_acquisition_can_recover_is_unresolved(failures: tuple[str, ...]) -> None:
     diagnosis = diagnose(_result(_record(*failures)), reacquire_budget_left=5)
     assert diagnosis.kind == "UNRESOLVED" and diagnosis.fix is None

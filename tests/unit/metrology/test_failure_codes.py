@@ -114,8 +114,9 @@ def test_many_missing_returns_is_low_density() -> None:
 def test_a_plane_rms_above_its_limit_fails_the_tilt_residual() -> None:
     # A 60 µm saddle leaves a host-plane rms of ~12 µm, above a 5 µm limit set in A ...
     scan = scan_of(replace(FACE, flatness_bow_mm=0.06), plan_for(REGION))
-    result = measure_region(scan, REGION, all_tasks(REGION),
-                            AdmissibilityParams(max_plane_rms_mm=0.005))
+    result = measure_region(
+        scan, REGION, all_tasks(REGION), AdmissibilityParams(max_plane_rms_mm=0.005)
+    )
     assert result.common_failures == (F.TILT_RESIDUAL,)
     assert result.plane["rms_mm"] > 0.005
 

@@ -5,16 +5,19 @@ from __future__ import annotations
 import io
 import json
 import zipfile
-from dataclasses import asdict
+from dataclasses import asdict, replace
 
 import numpy as np
 import pytest
 
 from app.domain.metrology.scan import (
+    MISSING_RETURN_CODES,
+    OUT_OF_WINDOW_CODES,
     HeightMap,
     ReturnCode,
     ScanFormatError,
     ScanMeta,
+    is_missing,
     scan_from_bytes,
     scan_to_bytes,
 )
@@ -56,8 +59,14 @@ def _npy(array: np.ndarray) -> bytes:
     return buffer.getvalue()
 
 
+def _v1_scan(meta: ScanMeta) -> dict[str, object]:
+    fields = asdict(meta)
+    del fields["direction"]  # version 1 predates it
+    return fields
+
+
 def _members(hm: HeightMap, **meta_overrides: object) -> dict[str, bytes]:
-    document = {"format": "frame-scan", "format_version": 1, "scan": asdict(hm.meta), "extra": {}}
+    document = {"format": "frame-scan", "format_version": 1, "scan": _v1_scan(hm.meta), "extra": {}}
     document.update(meta_overrides)
     return {
         "height.npy": _npy(hm.height),
@@ -106,7 +115,7 @@ def test_names_the_missing_member() -> None:
     ("overrides", "message"),
     [
         ({"format": "other"}, "format must be"),
-        ({"format_version": 2}, "unsupported format_version 2"),
+        ({"format_version": 3}, "unsupported format_version 3"),
         ({"scan": {"pitch_u_mm": 0.025}}, "scan.pitch_v_mm is missing"),
         ({"extra": [1, 2]}, "'extra' must be an object"),
     ],
@@ -117,10 +126,10 @@ def test_rejects_bad_metadata(overrides: dict[str, object], message: str) -> Non
 
 
 def test_rejects_non_numeric_and_non_positive_fields() -> None:
-    bad_type = {**asdict(META), "pitch_u_mm": "fine"}
+    bad_type = {**_v1_scan(META), "pitch_u_mm": "fine"}
     with pytest.raises(ScanFormatError, match="scan.pitch_u_mm must be a number"):
         scan_from_bytes(_archive(_members(_scan(), scan=bad_type)))
-    bad_value = {**asdict(META), "z_range_mm": 0.0}
+    bad_value = {**_v1_scan(META), "z_range_mm": 0.0}
     with pytest.raises(ScanFormatError, match="z_range_mm must be a positive"):
         scan_from_bytes(_archive(_members(_scan(), scan=bad_value)))
 
@@ -162,3 +171,128 @@ def test_height_map_checks_its_own_arrays() -> None:
         HeightMap(np.zeros((2, 3)), np.zeros((3, 2), dtype=np.uint8), META)
     with pytest.raises(ValueError, match="float64"):
         HeightMap(np.zeros((2, 3), dtype=np.float32), np.zeros((2, 3), dtype=np.uint8), META)
+
+
+def _timed(direction: int = -1) -> HeightMap:
+    scan = _scan()
+    code = scan.code.copy()
+    code[4, 4:8] = [
+        ReturnCode.ALARM,
+        ReturnCode.INVALID,
+        ReturnCode.DEAD_ZONE,
+        ReturnCode.NOT_PROCESSED,
+    ]
+    height = np.where(code == ReturnCode.VALID, scan.height, np.nan)
+    nv = scan.shape[0]
+    rows = 0.1 + np.arange(nv)[::-1] / 4000.0  # a reverse sweep: times fall along +v
+    poses = np.arange(60) / 250.0
+    return HeightMap(
+        height=height,
+        code=code,
+        meta=replace(META, direction=direction),
+        row_time_s=rows,
+        pose_time_s=poses,
+        pose_v_mm=-2.0 + 0.1 * poses,
+        v_axis_mm=META.origin_v_mm + 0.0251 * np.arange(nv),
+    )
+
+
+def test_version_2_round_trip_keeps_timing_direction_and_device_codes() -> None:
+    scan = _timed()
+    data = scan_to_bytes(scan, {"k": 1})
+    decoded, extra = scan_from_bytes(data)
+    assert decoded.meta == scan.meta and decoded.meta.direction == -1 and extra == {"k": 1}
+    np.testing.assert_array_equal(decoded.code, scan.code)
+    assert decoded.height.tobytes() == scan.height.tobytes()
+    for name in ("row_time_s", "pose_time_s", "pose_v_mm", "v_axis_mm"):
+        assert getattr(decoded, name).tobytes() == getattr(scan, name).tobytes()
+    np.testing.assert_array_equal(decoded.v_coords(), scan.v_axis_mm)
+    assert data == scan_to_bytes(_timed(), {"k": 1})
+    with np.load(io.BytesIO(data), allow_pickle=False) as npz:
+        assert json.loads(npz["meta.json"])["format_version"] == 2
+        assert npz["pose_v_mm"].shape == (60,)
+
+
+def test_writer_uses_version_1_when_the_map_needs_nothing_newer() -> None:
+    def version(hm: HeightMap) -> int:
+        with zipfile.ZipFile(io.BytesIO(scan_to_bytes(hm))) as archive:
+            return int(json.loads(archive.read("meta.json"))["format_version"])
+
+    plain = _scan()
+    assert version(plain) == 1
+    assert version(replace(plain, meta=replace(META, direction=-1))) == 2
+    assert version(replace(plain, row_time_s=np.zeros(plain.shape[0]))) == 2
+    code = plain.code.copy()
+    code[0, 0] = ReturnCode.DEAD_ZONE
+    assert version(replace(plain, code=code)) == 2
+
+
+def test_reads_a_version_1_file_as_a_forward_sweep_on_the_commanded_grid() -> None:
+    decoded, _ = scan_from_bytes(_archive(_members(_scan())))
+    assert decoded.meta.direction == 1 and decoded.row_time_s is None
+    np.testing.assert_array_equal(decoded.v_coords(), decoded.commanded_v_coords())
+
+
+def test_version_1_knows_only_the_first_four_codes() -> None:
+    code = _scan().code.copy()
+    code[1, 1] = ReturnCode.INVALID
+    members = _members(_scan())
+    members["code.npy"] = _npy(code)
+    with pytest.raises(ScanFormatError, match="not a ReturnCode of format_version 1"):
+        scan_from_bytes(_archive(members))
+
+
+def _v2_members(hm: HeightMap, **arrays: np.ndarray) -> dict[str, bytes]:
+    document = {"format": "frame-scan", "format_version": 2, "scan": asdict(hm.meta), "extra": {}}
+    members = {
+        "height.npy": _npy(hm.height),
+        "code.npy": _npy(hm.code),
+        "meta.json": json.dumps(document).encode(),
+    }
+    members.update({f"{name}.npy": _npy(array) for name, array in arrays.items()})
+    return members
+
+
+@pytest.mark.parametrize(
+    ("arrays", "message"),
+    [
+        ({"pose_time_s": np.arange(5.0)}, "pose_time_s and pose_v_mm must be given together"),
+        ({"row_time_s": np.zeros(29)}, r"row_time_s must have shape \(30,\)"),
+        ({"row_time_s": np.zeros(30, dtype=np.float32)}, "row_time_s.npy: must be a 1-D"),
+        ({"v_axis_mm": np.zeros(30)}, "v_axis_mm must be strictly increasing"),
+        ({"pose_time_s": np.zeros(5), "pose_v_mm": np.zeros(5)}, "strictly increasing times"),
+        ({"row_time_s": np.full(30, np.nan)}, "row_time_s must be finite"),
+    ],
+)
+def test_rejects_inconsistent_sweep_timing(arrays: dict[str, np.ndarray], message: str) -> None:
+    with pytest.raises(ScanFormatError, match=message):
+        scan_from_bytes(_archive(_v2_members(_scan(), **arrays)))
+
+
+@pytest.mark.parametrize(
+    ("direction", "message"),
+    [
+        (None, "scan.direction is missing"),
+        ("up", "scan.direction must be an integer"),
+        (2, "direction must be -1, 0 or 1"),
+    ],
+)
+def test_version_2_requires_a_valid_direction(direction: object, message: str) -> None:
+    fields = asdict(META)
+    if direction is None:
+        del fields["direction"]
+    else:
+        fields["direction"] = direction
+    members = _v2_members(_scan())
+    document = {"format": "frame-scan", "format_version": 2, "scan": fields, "extra": {}}
+    members["meta.json"] = json.dumps(document).encode()
+    with pytest.raises(ScanFormatError, match=message):
+        scan_from_bytes(_archive(members))
+
+
+def test_missing_return_codes_are_every_no_return_reason_but_not_clipping() -> None:
+    codes = np.arange(8, dtype=np.uint8)
+    np.testing.assert_array_equal(
+        is_missing(codes), [False, True, False, False, True, True, True, True]
+    )
+    assert MISSING_RETURN_CODES.isdisjoint(OUT_OF_WINDOW_CODES)
