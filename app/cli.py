@@ -182,6 +182,34 @@ def measure(
         typer.echo(f"{m.requirement_id:12s} {m.characteristic:14s} {value:>10s} mm  {state}")
 
 
+@cli.command("import-ljx")
+def import_ljx(
+    batch: Annotated[Path, typer.Argument(help="LJ-X8000 batch dump (GetBatchProfile calls)")],
+    out: Annotated[Path, typer.Argument(help="frame-scan .npz to write")],
+    region: Annotated[str, typer.Option(help="specification region the patch is on")],
+    pitch_v_mm: Annotated[float, typer.Option(help="sweep pitch between profiles, mm")],
+    z_center_mm: Annotated[float, typer.Option(help="Z window centre in region-frame w, mm")],
+    z_range_mm: Annotated[float, typer.Option(help="Z window height, mm")],
+    origin_v_mm: Annotated[float, typer.Option(help="region-frame v of the first profile")] = 0.0,
+    calibration_id: str = "uncalibrated",
+    direction: int = 1,
+) -> None:
+    """Convert raw LJ-X8000 batch profiles to a scan file (X start and pitch from the data)."""
+    from app.domain.metrology.ljx import LjxFormatError, parse_ljx_batch
+    from app.domain.metrology.scan import scan_to_bytes
+
+    try:
+        hm = parse_ljx_batch(batch.read_bytes(), pitch_v_mm=pitch_v_mm, origin_v_mm=origin_v_mm,
+                             z_center_mm=z_center_mm, z_range_mm=z_range_mm, region_id=region,
+                             calibration_id=calibration_id, direction=direction)
+    except (OSError, LjxFormatError, ValueError) as exc:
+        raise typer.BadParameter(f"{batch}: {exc}", param_hint="batch") from None
+    out.write_bytes(scan_to_bytes(hm, {"imported_from": batch.name, "source": "LJ-X8000"}))
+    nv, nu = hm.shape
+    typer.echo(f"wrote {out}: {nv} profiles x {nu} points, X from {hm.meta.origin_u_mm:.3f} mm "
+               f"at {hm.meta.pitch_u_mm * 1000:.2f} µm")
+
+
 @cli.command("export-scan")
 def export_scan(scan: Path, out: Path) -> None:
     """Write a stored scan file as a PLY point cloud (mm, region frame) for a 3-D viewer."""

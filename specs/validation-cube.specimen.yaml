@@ -1,7 +1,8 @@
 # As-built reference values of the validation cube (specimen V001), as dedicated reference
 # instruments would report them. Every feature deviates a little from nominal; the inner bore of
 # CB1 is off the seat's axis by (0.012, -0.008) mm (coaxiality 0.0289 mm); G1's floor falls
-# 0.012 mm from end to end (parallelism); face_E carries two shallow dents (defect depth 0.008).
+# 0.012 mm from end to end (parallelism); face_E carries two shallow dents (defect depth 0.008);
+# the deep slot G3's floor falls 0.010 mm end to end.
 schema: frame-specimen/1
 id: validation-cube-v001
 specification: validation-cube
@@ -35,3 +36,7 @@ regions:
     dents:
       - {center_u_mm: 14.0, center_v_mm: 26.0, radius_mm: 1.2, depth_mm: 0.008}
       - {center_u_mm: 28.0, center_v_mm: 12.0, radius_mm: 0.8, depth_mm: 0.005}
+  face_F:
+    flatness_bow_mm: 0.004
+    features:
+      G3: {center_u_mm: 19.996, center_v_mm: 20.004, width_mm: 2.508, depth_mm: 5.006, floor_tilt_mm: 0.010}

@@ -2,7 +2,8 @@
 # measures, for the metrology validation benchmark and the episode tests of the operator library.
 # face_A: two counterbores (blind and through inner bore); face_B: two grooves (one at 30°);
 # face_C: a step (lower tread beyond u = 26 mm) with a hole on the upper tread; face_D: two deep
-# blind holes (occlusion); face_E: a plain sealing face (flatness, surface dents); face_F: plain.
+# blind holes (occlusion); face_E: a plain sealing face (flatness, surface dents); face_F: a deep
+# narrow slot across the sweep (its floor is mostly shadowed from either single direction).
 schema: frame-spec/1
 id: validation-cube
 title: Validation cube with counterbores, grooves, a step, deep holes and a sealing face
@@ -34,11 +35,16 @@ concepts:
   name: sealing face
   aliases: [sealing surface, seal face]
   requirements: [E-FLAT, E-DENT]
+- id: deep_slot
+  kind: feature
+  name: deep slot
+  aliases: [narrow slot, keyway]
+  requirements: [G3-WID, G3-DEPTH, G3-PAR]
 - id: full_conformance
   kind: function
   name: full conformance
   aliases: [full inspection, all requirements]
-  includes: [counterbores, grooves, step, deep_holes, sealing_face]
+  includes: [counterbores, grooves, step, deep_holes, sealing_face, deep_slot]
 regions:
 - id: face_A
   description: square face with two counterbored holes
@@ -81,13 +87,13 @@ regions:
     features: {}
     layout: sealing
 - id: face_F
-  description: plain square support face with a chamfered corner
+  description: square face with one deep narrow slot
   size_u_mm: 40
   size_v_mm: 40
   height_mm: 40
   signature:
-    features: {}
-    layout: chamfer
+    features: {groove: 1}
+    layout: single_slot
 features:
 - {id: CB1, type: counterbore, region: face_A, center_u_mm: 12, center_v_mm: 20, outer_diameter_mm: 10, seat_depth_mm: 3,
   diameter_mm: 6, depth_mm: 9}
@@ -99,7 +105,10 @@ features:
 - {id: H6, type: hole, region: face_C, center_u_mm: 12, center_v_mm: 20, diameter_mm: 6, depth_mm: 4}
 - {id: D1, type: hole, region: face_D, center_u_mm: 13, center_v_mm: 20, diameter_mm: 5, depth_mm: 8}
 - {id: D2, type: hole, region: face_D, center_u_mm: 27, center_v_mm: 20, diameter_mm: 5, depth_mm: 8}
+- {id: G3, type: groove, region: face_F, center_u_mm: 20, center_v_mm: 20, length_mm: 24, width_mm: 2.5, depth_mm: 5,
+  angle_deg: 0}
 datums:
+- {id: F-P, primitive: plane, region: face_F}
 - {id: A-P, primitive: plane, region: face_A}
 - {id: A-B, primitive: edge, region: face_A, edge: v_min}
 - {id: A-C, primitive: edge, region: face_A, edge: u_min}
@@ -302,6 +311,11 @@ requirements:
   region: face_E
   upper_limit_mm: 0.02
   datums: [E-P]
+- {id: G3-WID, characteristic: groove_width, region: face_F, feature: G3, nominal_mm: 2.5, tolerance_mm: 0.05,
+  datums: [F-P]}
+- {id: G3-DEPTH, characteristic: groove_depth, region: face_F, feature: G3, nominal_mm: 5, tolerance_mm: 0.05,
+  datums: [F-P]}
+- {id: G3-PAR, characteristic: parallelism, region: face_F, feature: G3, upper_limit_mm: 0.03, datums: [F-P]}
 verdict_rule: {type: all_conform}
 presentation:
   slots: [up, down, north, south, east, west]

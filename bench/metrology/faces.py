@@ -8,7 +8,8 @@ from typing import Any
 
 import yaml
 
-from app.domain.episode.measurement import region_geometry, tasks
+from app.domain.acquisition import needs_two_directions
+from app.domain.episode.measurement import recesses, region_geometry, tasks
 from app.domain.metrology.model import MeasurementTask, RegionGeometry
 from app.domain.spec import SpecIndex, parse_specification
 from app.harness import SPECS
@@ -46,6 +47,7 @@ class BenchFace:
     characteristic: dict[str, str]
     relations: dict[str, tuple[str, str, str]]      # id -> (characteristic, a, b)
     index: SpecIndex
+    deep: frozenset[str]        # requirements on a recess one sweep direction half shadows
 
 
 def _rotate_xy(u: float, v: float, k: int, c: tuple[float, float]) -> tuple[float, float]:
@@ -114,7 +116,9 @@ def load_faces() -> list[tuple[BenchFace, int, int]]:
                     spec_name, region, 90 * k, rotate(nominal, k, centre),
                     rotate(built, k, centre), tasks(index, [r.id for r in reqs]),
                     {r: ref[r] for r in [*(q.id for q in reqs), *rel]},
-                    {r.id: r.characteristic for r in index.spec.requirements}, rel, index)
+                    {r.id: r.characteristic for r in index.spec.requirements}, rel, index,
+                    frozenset(r.id for r in reqs if recesses(index, [r.id]) and any(
+                        needs_two_directions(lv, w) for lv, w in recesses(index, [r.id]))))
                 out.append((face, k, direction))
     return out
 

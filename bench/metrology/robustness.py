@@ -9,7 +9,7 @@ from dataclasses import replace
 import numpy as np
 
 from app.domain.acquisition import AcquisitionInfeasible, AcquisitionPlan, apply_fix, plan_scan
-from app.domain.episode.measurement import admissibility, z_envelope
+from app.domain.episode.measurement import admissibility, register, z_envelope
 from app.domain.metrology.diagnosis import diagnose
 from app.domain.metrology.measure import measure_region
 from app.sim.profiler import Placement, ProfilerModel, simulate_scan
@@ -58,7 +58,7 @@ def robustness_run(model: ProfilerModel, repeats: int = 2) -> None:
                 todo = list(face.tasks)
                 rejected_once: set[str] = set()
                 for attempt in range(REACQUIRE_BUDGET + 1):
-                    scan = _acquire(face, kind, plan, attempt, model, seed)
+                    scan = register([_acquire(face, kind, plan, attempt, model, seed)])
                     result = measure_region(scan, face.nominal, todo, admissibility(face.index))
                     for m in result.measurements:
                         if m.admissible and m.value_mm is not None:

@@ -15,7 +15,7 @@ perturbs acquisitions (Z clipping, lateral truncation, wrong host plane, heavy m
 and counts rejections, recoveries by REACQUIRE and admitted errors above a quarter of the
 tolerance (the goal is zero).
 
-    .venv/bin/python bench/metrology/run.py [--repeats 3] [--png bench/metrology/metrology.png]
+    .venv/bin/python -m bench.metrology.run [--repeats 3] [--png bench/metrology/metrology.png]
 """
 
 from __future__ import annotations
@@ -101,7 +101,8 @@ def main() -> None:
     model = DEFAULT_PROFILER
     errors: dict[tuple[str, str], list[float]] = defaultdict(list)
     groups: dict[tuple[str, str], dict[tuple, list[float]]] = defaultdict(lambda: defaultdict(list))
-    rejected: dict[str, int] = defaultdict(int)
+    rejected: dict[tuple[str, str], int] = defaultdict(int)
+    deep: dict[str, list[float | None]] = defaultdict(list)   # fusion's target: deep recesses
     t0 = time.perf_counter()
     faces = load_faces()
     n_acq = 0
@@ -113,8 +114,11 @@ def main() -> None:
             for mode, values in measure_modes(face, first, second).items():
                 for rid, value in values.items():
                     fam = FAMILY[face.characteristic[rid]]
+                    if rid in face.deep:
+                        deep[mode].append(None if value is None else
+                                          1000.0 * (value - face.reference[rid]))
                     if value is None:
-                        rejected[mode] += 1
+                        rejected[(mode, fam)] += 1
                         continue
                     e = 1000.0 * (value - face.reference[rid])
                     errors[(mode, fam)].append(e)
@@ -123,8 +127,8 @@ def main() -> None:
     elapsed = time.perf_counter() - t0
     print(f"metrology validation: {len(faces)} face presentations × {args.repeats} repeats = "
           f"{n_acq} acquisitions (two sweeps each), {elapsed:.0f} s")
-    print(f"{'mode':<12} {'family':<24}{'n':>5}{'bias µm':>9}{'MAE µm':>8}{'P95 µm':>8}"
-          f"{'σ_rep µm':>10}")
+    print(f"{'mode':<12} {'family':<24}{'n':>5}{'rej':>5}{'bias µm':>9}{'MAE µm':>8}"
+          f"{'P95 µm':>8}{'σ_rep µm':>10}")
     table: dict[tuple[str, str], tuple[float, float, float, float]] = {}
     for mode in MODES:
         for fam in FAMILIES:
@@ -135,9 +139,15 @@ def main() -> None:
             sds = [statistics.stdev(g) for g in groups[(mode, fam)].values() if len(g) > 1]
             rep_sd = float(np.sqrt(np.mean(np.square(sds)))) if sds else 0.0
             table[(mode, fam)] = (bias, mae, p95, rep_sd)
-            print(f"{mode:<12} {fam:<24}{len(e):>5}{bias:>9.2f}{mae:>8.2f}{p95:>8.2f}"
-                  f"{rep_sd:>10.2f}")
-        print(f"{mode:<12} {'not admitted':<24}{rejected[mode]:>5}")
+            print(f"{mode:<12} {fam:<24}{len(e):>5}{rejected[(mode, fam)]:>5}{bias:>9.2f}"
+                  f"{mae:>8.2f}{p95:>8.2f}{rep_sd:>10.2f}")
+    print("deep recesses (floor more than half shadowed from one side: what fusion is for)")
+    print(f"{'mode':<12}{'measured':>10}{'rejected':>10}{'MAE µm':>8}{'max µm':>8}")
+    for mode, errs in deep.items():
+        got = [abs(e) for e in errs if e is not None]
+        mae = statistics.fmean(got) if got else float("nan")
+        print(f"{mode:<12}{len(got):>10}{len(errs) - len(got):>10}{mae:>8.2f}"
+              f"{max(got, default=float('nan')):>8.2f}")
     _plot(table, args.png)
     print(f"figure: {args.png}")
     if not args.skip_robustness:

@@ -51,6 +51,6 @@ def test_full_inspection_of_the_validation_cube_uses_every_operator(tmp_path: Pa
     # deep recesses were planned with two sweep directions, fused into one measurement
     two = {e.payload["region"] for e in of_type(ep, ev.ActionDispatched)
            if e.action == "Scan" and e.payload["plan"]["directions"] == 2}
-    assert two == {"face_A", "face_D"}
+    assert two == {"face_A", "face_D", "face_F"}
     assert all(e.reverse_scan_sha256 for e in of_type(ep, ev.ScanAcquired)
                if e.region in two)

@@ -15,6 +15,7 @@ from app.domain.conformance import (
     uncovered,
     verdict,
 )
+from app.domain.episode import events as ev
 from app.domain.episode.route import (
     DispatchRejected,
     NextAction,
@@ -82,7 +83,7 @@ def test_router_finishes_on_coverage_and_gives_up_without_budget() -> None:
     s = state("A-up.E-left", ("H1-DIA",),
               evidence=MappingProxyType({"H1-DIA": record("H1-DIA", 6.0)}))
     assert route(ix, s).action == "FINISH"
-    s = state("A-up.E-left", ("H5-DIA",), reorients_used=4)
+    s = state("A-up.E-left", ("H5-DIA",), reorients_used=ev.Budgets().reorients)
     assert route(ix, s).action == "UNRESOLVED"
     assert route(ix, state(None, ("H5-DIA",))).action == "UNRESOLVED"
 

@@ -119,17 +119,7 @@ def _on_matched(b: Steps, e: ev.RegionsMatched, payload: dict, scan: object) -> 
                 e.view, e.round, payload["image_sha256"], s.model_retries_used.get(e.view, 0) + 1
             )
         else:
-            b.emit(
-                ev.CorrespondenceAbstained(
-                    round=s.look_round,
-                    best=None,
-                    score=0.0,
-                    margin=0.0,
-                    top=[],
-                    reason=f"region matcher failed on {e.view}",
-                )
-            )
-            b.start_looks("region matcher output rejected")
+            b.abstain(f"region matcher failed on {e.view}")
         return
     if set(b.state.round_scores) >= set(s.round_views):
         b.run_gate()
@@ -170,17 +160,7 @@ def _on_failed(b: Steps, e: ev.ActionFailed, payload: dict, scan: object) -> Non
         return
     elif e.action in ("Look", "MatchRegions"):
         if payload["round"] == s.look_round:
-            b.emit(
-                ev.CorrespondenceAbstained(
-                    round=s.look_round,
-                    best=None,
-                    score=0.0,
-                    margin=0.0,
-                    top=[],
-                    reason=f"{e.action} failed: {e.error}",
-                )
-            )
-            b.start_looks(f"{e.action} failed")
+            b.abstain(f"{e.action} failed: {e.error}")
     elif e.action == "Reorient":
         b.start_looks("verify after failed reorientation")
     elif e.action == "GroundInstruction":

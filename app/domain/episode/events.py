@@ -28,8 +28,8 @@ class Budgets(BaseModel):
     """Execution and recovery budgets B of eq. 9, fixed when the work order is accepted."""
 
     model_config = ConfigDict(frozen=True, extra="forbid")
-    look_rounds: int = Field(default=6, ge=1, le=20)
-    reorients: int = Field(default=4, ge=0, le=20)
+    look_rounds: int = Field(default=8, ge=1, le=20)
+    reorients: int = Field(default=6, ge=0, le=20)
     reacquires_per_region: int = Field(default=2, ge=0, le=10)
     grounding_attempts: int = Field(default=2, ge=1, le=10)
     model_retries: int = Field(default=2, ge=0, le=10)

@@ -154,11 +154,11 @@ def initial_plan(
     plan = plan_scan(region_geometry(index, region_id), lo, hi, margin_z_mm=a.z_margin_mm,
                      patch_margin_mm=a.patch_margin_mm)
     deep = any(needs_two_directions(level, width) for level, width in
-               _recesses(index, requirement_ids))
+               recesses(index, requirement_ids))
     return replace(plan, directions=2) if deep else plan
 
 
-def _recesses(index: SpecIndex, requirement_ids: Sequence[str]) -> list[tuple[float, float]]:
+def recesses(index: SpecIndex, requirement_ids: Sequence[str]) -> list[tuple[float, float]]:
     """(level below host, width) of every recess a requirement must see the bottom of."""
     out = []
     for rid in requirement_ids:

@@ -154,6 +154,12 @@ class Steps:
             {"action": "MATCH_REGIONS"},
         )
 
+    def abstain(self, reason: str) -> None:
+        """Abstain without scores (a LOOK or its matching failed) and retry within budget."""
+        self.emit(ev.CorrespondenceAbstained(round=self.state.look_round, best=None, score=0.0,
+                                             margin=0.0, top=[], reason=reason))
+        self.start_looks(reason)
+
     def run_gate(self) -> None:
         """Gate the round's scores (eq. 13); verify a pending REORIENT; then route."""
         s = self.state

@@ -137,7 +137,14 @@ def evaluate_counterbore(
             params.min_feature_samples, 3
         ) and contact <= _MAX_HOST_CONTACT * len(points)
         if ordered:
-            du, dv = frame.to_drf(points[:, 0], points[:, 1])
+            # The inner contour lies on the seat, below the host: on a tilted part its scan
+            # position is displaced along the tilt. Project it onto the host plane along the
+            # plane normal (eq. 16 maps points, not their vertical shadows) so that the two
+            # centres compared by coaxiality share one frame.
+            r = -float(np.median(depth[seat])) / plane.normal_w
+            n2 = 1.0 + plane.a * plane.a + plane.b * plane.b
+            pu, pv = points[:, 0] + r * plane.a / n2, points[:, 1] + r * plane.b / n2
+            du, dv = frame.to_drf(pu, pv)
             try:
                 inner = fit_opening(
                     np.column_stack([du, dv]),

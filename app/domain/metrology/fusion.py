@@ -20,8 +20,11 @@ import math
 from dataclasses import replace
 
 import numpy as np
+from scipy import ndimage
 
 from app.domain.metrology.scan import HeightMap, ReturnCode, is_missing
+
+FILL_GUARD_PX = 2
 
 
 class FusionError(ValueError):
@@ -49,9 +52,10 @@ def fuse_opposite(forward: HeightMap, backward: HeightMap) -> HeightMap:
     """One ``(Nv, Nu)`` map from two opposite sweeps of the same patch (``direction`` 0).
 
     The forward sweep is the base: its rows, v positions and valid returns are kept unchanged.
-    Each of its samples without a valid return is filled from the backward sweep's nearest row
-    (within one pitch in v), never interpolated: blending rows would smear every edge a
-    contour is fitted to, while the shadow to fill lies in the recess floor, away from edges.
+    Each of its samples without a valid return, at least ``FILL_GUARD_PX`` samples away from any
+    forward return, is filled from the backward sweep's nearest row (within one pitch in v),
+    never interpolated: blending rows would smear every edge a contour is fitted to, while the
+    shadow to fill lies in the recess floor, away from edges.
     Raises :class:`FusionError` on mismatched metadata (see the module docstring).
     """
     _check_compatible(forward, backward)
@@ -63,10 +67,15 @@ def fuse_opposite(forward: HeightMap, backward: HeightMap) -> HeightMap:
     hb = np.where(near[:, None], backward.height[j], np.nan)
     cb = np.where(near[:, None], backward.code[j], np.uint8(ReturnCode.NO_RETURN))
     valid_f = forward.code == ReturnCode.VALID
-    fill = ~valid_f & (cb == ReturnCode.VALID)
+    # Fill only well inside forward's gaps: a sample next to a forward return may sit on an edge
+    # (the rim of the recess whose floor is shadowed), where a row up to one pitch away can see
+    # the other side of the edge and would move the contour.
+    guard = ndimage.binary_dilation(valid_f, structure=np.ones((3, 3), bool),
+                                    iterations=FILL_GUARD_PX)
+    fill = ~guard & (cb == ReturnCode.VALID)
     height = np.where(valid_f, forward.height, np.where(fill, hb, np.nan))
     code = np.where(fill, np.uint8(ReturnCode.VALID), forward.code)
-    seen_b = ~valid_f & ~fill & is_missing(forward.code) & ~is_missing(cb)
+    seen_b = ~valid_f & (cb != ReturnCode.VALID) & is_missing(forward.code) & ~is_missing(cb)
     code = np.where(seen_b, cb, code).astype(np.uint8)
     meta = replace(forward.meta, direction=0)
     return replace(forward, height=height.astype(np.float64), code=code, meta=meta)

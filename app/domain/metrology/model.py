@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import dataclass, field
-from typing import Literal
+from typing import Literal, get_args
 
 Characteristic = Literal[
     "diameter",
@@ -28,23 +28,7 @@ Characteristic = Literal[
     "step_height",
     "defect_depth",
 ]
-CHARACTERISTICS: tuple[Characteristic, ...] = (
-    "diameter",
-    "depth",
-    "true_position",
-    "flatness",
-    "outer_diameter",
-    "inner_diameter",
-    "seat_depth",
-    "inner_depth",
-    "coaxiality",
-    "groove_length",
-    "groove_width",
-    "groove_depth",
-    "parallelism",
-    "step_height",
-    "defect_depth",
-)
+CHARACTERISTICS: tuple[Characteristic, ...] = get_args(Characteristic)
 
 
 @dataclass(frozen=True)

@@ -116,8 +116,14 @@ def to_scan(a: float, b: float, face: Face, pose: Pose) -> tuple[float, float]:
     return cu + pose.du_mm + c * x - s * y, cv + pose.dv_mm + s * x + c * y
 
 
-def depth_below_host(a: np.ndarray, b: np.ndarray, face: Face) -> np.ndarray:
-    """Exact depth (mm, positive down) of the surface each (a, b) ray meets."""
+def depth_below_host(a: np.ndarray, b: np.ndarray, face: Face,
+                     slope: tuple[float, float] = (0.0, 0.0)) -> np.ndarray:
+    """Exact depth (mm, positive down) of the surface each (a, b) ray meets.
+
+    On a rigidly tilted part (host slopes ``slope``), an outline that starts at depth d below the
+    host is seen displaced by ``d * slope`` (it lies along the tilted normal, not straight
+    below): the counterbore's inner bore starts at the seat.
+    """
     depth = np.zeros(np.broadcast(a, b).shape)
     through = face.part_height_mm
     for step in face.steps:
@@ -136,7 +142,8 @@ def depth_below_host(a: np.ndarray, b: np.ndarray, face: Face) -> np.ndarray:
     for c in face.counterbores:
         rho2 = (a - c.center_u_mm) ** 2 + (b - c.center_v_mm) ** 2
         depth = np.where(rho2 < c.outer_radius_mm**2, c.seat_depth_mm, depth)
-        iu, iv = c.center_u_mm + face.inner_offset_mm[0], c.center_v_mm + face.inner_offset_mm[1]
+        iu = c.center_u_mm + face.inner_offset_mm[0] + c.seat_depth_mm * slope[0]
+        iv = c.center_v_mm + face.inner_offset_mm[1] + c.seat_depth_mm * slope[1]
         rho2 = (a - iu) ** 2 + (b - iv) ** 2
         depth = np.where(rho2 < c.inner_radius_mm**2, c.inner_depth_mm or through, depth)
     for h in face.holes:
@@ -157,7 +164,7 @@ def render(face: Face, pose: Pose = Pose(), acq: Acquisition = Acquisition()) ->
     a, b = part_coords(u[None, :], v[:, None], face, pose)
     cu, cv = 0.5 * face.size_u_mm, 0.5 * face.size_v_mm
     shear = pose.tilt_u_rad * (u[None, :] - cu) + pose.tilt_v_rad * (v[:, None] - cv)
-    w = pose.z_mm + shear - depth_below_host(a, b, face)
+    w = pose.z_mm + shear - depth_below_host(a, b, face, (pose.tilt_u_rad, pose.tilt_v_rad))
     w = w + acq.noise_mm * rng.standard_normal(w.shape)
     code = np.full(w.shape, ReturnCode.VALID, dtype=np.uint8)
     code[w < acq.z_low_mm] = ReturnCode.BELOW_RANGE

@@ -96,3 +96,17 @@ def test_counterbore_is_found_by_location_not_by_its_diameters() -> None:
     task = MeasurementTask("CB-OD", "outer_diameter", "CB", ("A",))
     (record,) = measure_region(render(face, Pose(du_mm=0.1)), REGION, [task]).measurements
     assert record.admissible and abs(record.value_mm - 10.4) < DIAMETER_BOUND_MM
+
+
+def test_a_coaxial_counterbore_on_a_tilted_part_reads_coaxial() -> None:
+    # Truth: inner bore exactly on the seat axis, part tilted 0.3°: the seat contour (2 mm
+    # below the host) is seen 10.5 µm aside in the scan. Projected onto the host plane along its
+    # normal it is coaxial again; read as vertical shadows it would report ~21 µm.
+    coaxial = Face(30.0, 30.0, counterbores=(CB,))
+    pose = Pose(tilt_u_rad=math.radians(0.3), tilt_v_rad=0.0)
+    task = MeasurementTask("CB-coax", "coaxiality", "CB", ("A", "B", "C"))
+    result = measure_region(render(coaxial, pose), region_of(Face(30.0, 30.0, counterbores=(
+        NOMINAL_CB,))), [task])
+    [record] = result.measurements
+    assert record.admissible, record.failures
+    assert record.value_mm is not None and record.value_mm < 0.004

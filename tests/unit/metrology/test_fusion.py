@@ -40,20 +40,22 @@ def test_fusion_fills_the_shadow_of_a_deep_blind_hole() -> None:
     assert fused.meta.direction == 0 and fused.shape == forward.shape
     assert _floor_missing(forward, 2.9) > 0.15 and _floor_missing(backward, 2.9) > 0.15
     # Within r < 2.7 every floor point is seen from one side or the other (the chord is
-    # longer than the band); near the side walls at r ≈ 2.9 both sightlines hit the wall.
-    assert _floor_missing(fused, 2.7) == 0.0
-    assert _floor_missing(fused, 2.9) < 0.003
+    # longer than the band): only the guard band (FILL_GUARD_PX) next to the seen floor stays
+    # unfilled; near the side walls at r ≈ 2.9 both sightlines hit the wall.
+    assert _floor_missing(fused, 2.7) < 0.03
+    assert _floor_missing(fused, 2.9) < 0.05
     u, v = fused.u_coords(), fused.v_coords()
     core = np.hypot(u[None, :] - 10.0, v[:, None] - 10.0) < 2.7
-    np.testing.assert_allclose(fused.height[core], -3.0, atol=0.006)
+    seen = fused.height[core][np.isfinite(fused.height[core])]
+    np.testing.assert_allclose(seen, -3.0, atol=0.006)
 
 
 def test_fusion_of_synchronised_jittered_sweeps_loses_the_shadow_too() -> None:
     forward, backward = _pair(ProfilerModel(sweep_jitter=0.05))
     synced = synchronize_sweep(forward)
     fused = fuse_opposite(synced, synchronize_sweep(backward))
-    # Dropouts at 0.2 % remain only where both sweeps missed, or where one sweep is shadowed.
-    assert _floor_missing(fused, 2.7) < 0.002
+    # Dropouts at 0.2 % remain only where both sweeps missed, or in the guard band.
+    assert _floor_missing(fused, 2.7) < 0.03
     # the forward sweep is the base: its true row positions carry over unchanged
     assert fused.v_axis_mm is not None
     np.testing.assert_array_equal(fused.v_axis_mm, synced.v_axis_mm)
@@ -73,13 +75,17 @@ def _map(height: list[float], code: list[int], direction: int) -> HeightMap:
 def test_forward_returns_are_kept_gaps_filled_from_backward_else_the_most_informative_code(
 ) -> None:
     no, below, alarm = ReturnCode.NO_RETURN, ReturnCode.BELOW_RANGE, ReturnCode.ALARM
-    forward = _map([1.0, 1.0, math.nan, math.nan, math.nan], [0, 0, no, no, alarm], 1)
-    backward = _map([3.0, math.nan, 2.0, math.nan, math.nan], [0, no, 0, below, no], -1)
+    nan = math.nan
+    forward = _map([1.0, 1.0, nan, nan, nan, nan, nan, nan],
+                   [0, 0, no, no, no, no, no, alarm], 1)
+    backward = _map([3.0, nan, 2.0, 2.0, 2.0, 2.0, nan, nan],
+                    [0, no, 0, 0, 0, 0, below, no], -1)
     fused = fuse_opposite(forward, backward)
-    np.testing.assert_array_equal(fused.code[0], [0, 0, 0, below, alarm])
-    # never averaged: a forward return stands, only its gaps are filled
-    np.testing.assert_array_equal(fused.height[0, :3], [1.0, 1.0, 2.0])
-    assert np.all(np.isnan(fused.height[0, 3:]))
+    # never averaged: a forward return stands; a gap is filled only FILL_GUARD_PX (2) samples
+    # away from forward returns (columns 4, 5), so an edge next to them cannot move
+    np.testing.assert_array_equal(fused.code[0], [0, 0, no, no, 0, 0, below, alarm])
+    np.testing.assert_array_equal(fused.height[0, [0, 1, 4, 5]], [1.0, 1.0, 2.0, 2.0])
+    assert np.all(np.isnan(fused.height[0, [2, 3, 6, 7]]))
 
 
 @pytest.mark.parametrize(
