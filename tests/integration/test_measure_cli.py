@@ -82,7 +82,8 @@ def test_raw_ljx_batch_profiles_import_and_measure_like_the_scan_they_came_from(
     r = CliRunner().invoke(cli, ["import-ljx", str(dump), str(out), "--region", "face_B",
                                  "--pitch-v-mm", str(w.pitch_v_mm), "--origin-v-mm",
                                  str(w.origin_v_mm), "--z-center-mm", str(w.z_center_mm),
-                                 "--z-range-mm", str(w.z_range_mm)])
+                                 "--z-range-mm", str(w.z_range_mm), "--calibration-id",
+                                 "sim-cal-1"])
     assert r.exit_code == 0, r.output
     assert f"{n} profiles x {hm.shape[1]} points" in r.output
     spec = str(SPECS / "cube-l1.yaml")

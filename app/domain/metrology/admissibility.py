@@ -86,7 +86,16 @@ def scan_gates(
         failures.add(F.Z_CLIPPED_ABOVE)
     if returned < params.min_valid_density:
         failures.add(F.LOW_DENSITY)
+    if not calibration_accepted(scan.meta.calibration_id, params):
+        failures.add(F.CALIBRATION)
     return ScanGates(n, returned, below, above, level, F.ordered(failures))
+
+
+def calibration_accepted(calibration_id: str, params: AdmissibilityParams) -> bool:
+    """The common calibration gate: a named calibration, one of the accepted ones if listed."""
+    if calibration_id.strip() in ("", "uncalibrated"):
+        return False
+    return not params.accepted_calibrations or calibration_id in params.accepted_calibrations
 
 
 def plane_support_ok(plane: HostPlane, params: AdmissibilityParams) -> bool:

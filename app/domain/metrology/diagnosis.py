@@ -23,7 +23,8 @@ Targeted fixes, in precedence order (the first that applies is proposed):
 6. nested circle fits of a counterbore that are not valid for another named reason
    (``NESTED_FIT`` alone) → ``repeat``.
 
-Failures no acquisition change can fix from this configuration (``DRF_INVALID`` without boundary
+A scan under an unaccepted calibration (``CALIBRATION``) is ``UNRESOLVED`` at once. Failures no
+acquisition change can fix from this configuration (``DRF_INVALID`` without boundary
 contact: a datum edge is not visible; ``NO_CANDIDATE``: the feature is not in this region) give
 ``CHANGE_ACCESS``. ``AMBIGUOUS_ASSOCIATION`` and a groove footprint fragmented on
 the part (``GROOVE_TRUNCATED`` without boundary contact: host-level material splits it) cannot be
@@ -119,6 +120,9 @@ def diagnose(result: RegionMeasurement, reacquire_budget_left: int) -> Diagnosis
         return Diagnosis("ADMITTED", None, (), f"{len(result.measurements)} record(s) admitted")
     present = {code for m in rejected for code in m.failures}
     codes = F.ordered(present)
+    if F.CALIBRATION in present:
+        return Diagnosis("UNRESOLVED", None, codes, "scan acquired under a calibration the cell "
+                         "does not accept: recalibrate; no acquisition change can fix this")
     targeted = _targeted_fix(present, result.plane)
     if targeted is not None:
         fix, why = targeted

@@ -56,6 +56,9 @@ Feature-level:
 - ``STEP_SUPPORT``: a step-height support region (host side or lower tread) with valid returns
   over less than ``min_step_coverage`` of its area. A tread under the Z window is
   ``Z_CLIPPED_BELOW`` instead; an unstable tread population (MAD) is ``FIT_RESIDUAL``.
+- ``CALIBRATION``: the scan was acquired under a calibration id the cell does not accept
+  (empty, ``uncalibrated``, or not in ``accepted_calibrations`` when that list is given): its
+  coordinates cannot be trusted, whatever they show.
 """
 
 from __future__ import annotations
@@ -80,6 +83,7 @@ GROOVE_TRUNCATED = "GROOVE_TRUNCATED"
 FLOOR_FIT = "FLOOR_FIT"
 FLOOR_EXTENT = "FLOOR_EXTENT"
 STEP_SUPPORT = "STEP_SUPPORT"
+CALIBRATION = "CALIBRATION"
 
 ALL_FAILURES: tuple[str, ...] = (
     Z_CLIPPED_BELOW,
@@ -102,6 +106,7 @@ ALL_FAILURES: tuple[str, ...] = (
     FLOOR_FIT,
     FLOOR_EXTENT,
     STEP_SUPPORT,
+    CALIBRATION,
 )
 
 

@@ -186,7 +186,8 @@ class AdmissibilityParams:
     Scan-level: ``min_valid_density`` (fraction of the nominal host footprint that returned,
     i.e. was not a missing return; the footprint is the host region shrunk by
     ``placement_margin_mm`` minus every designed feature grown by it);
-    ``max_clipped_fraction`` (largest fraction of that footprint allowed out of the Z window).
+    ``max_clipped_fraction`` (largest fraction of that footprint allowed out of the Z window);
+    ``accepted_calibrations`` (calibration ids the cell accepts; empty: any named one).
     Host plane: RANSAC inlier band ``plane_inlier_mm``; ``max_plane_rms_mm``;
     ``min_plane_support`` (inlier pixels); ``min_plane_spread_fraction`` (inlier extent over the
     face size, both axes); ``max_tilt_rad``; ``host_band_mm`` (|residual| separating the host
@@ -257,6 +258,8 @@ class AdmissibilityParams:
     min_floor_extent_fraction: float = 0.8
     step_band_mm: float = 1.0
     min_step_coverage: float = 0.5
+    accepted_calibrations: tuple[str, ...] = ()
+
 
 
 @dataclass(frozen=True)

@@ -9,6 +9,7 @@ face stepped 3 mm down beyond u = 16. Each test changes one thing and names the 
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 from functools import cache
 
 import numpy as np
@@ -27,6 +28,7 @@ from app.domain.metrology import failures as F
 from app.domain.metrology.diagnosis import diagnose
 from app.domain.metrology.measure import measure_region
 from app.domain.metrology.model import (
+    AdmissibilityParams,
     CounterboreGeometry,
     GrooveGeometry,
     HoleGeometry,
@@ -193,3 +195,18 @@ def test_tread_under_the_window_is_clipped() -> None:
     task = [MeasurementTask("S", "step_height", "S")]
     (record,) = _result(S_FACE, scan, task).measurements
     assert record.failures == (F.Z_CLIPPED_BELOW,)
+
+
+def test_a_scan_under_no_accepted_calibration_is_inadmissible_and_unresolved() -> None:
+    face = Face(30.0, 30.0, holes=(HoleGeometry("P", 15.0, 15.0, 6.0, 3.0),))
+    scan = render(face)
+    tasks = [MeasurementTask("P-DIA", "diameter", "P", ("A",))]
+    assert measure_region(scan, region_of(face), tasks).measurements[0].admissible
+    bare = replace(scan, meta=replace(scan.meta, calibration_id="uncalibrated"))
+    result = measure_region(bare, region_of(face), tasks)
+    assert "CALIBRATION" in result.common_failures
+    assert "CALIBRATION" in result.measurements[0].failures
+    assert diagnose(result, 2).kind == "UNRESOLVED"
+    strict = AdmissibilityParams(accepted_calibrations=("cal-7",))
+    other = measure_region(scan, region_of(face), tasks, strict)
+    assert "CALIBRATION" in other.measurements[0].failures
