@@ -10,6 +10,7 @@ from dataclasses import dataclass
 from functools import cached_property
 from pathlib import Path
 
+from pydantic import SecretStr
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
 from app.catalog import Catalog
@@ -27,6 +28,11 @@ class Settings(BaseSettings):
     lease_seconds: float = 15.0
     poll_seconds: float = 0.5
     sim_time_scale: float = 0.0      # sim actions take this fraction of their modelled duration
+    vlm_base_url: str | None = None  # OpenAI-compatible API root of the `openai` model backend
+    vlm_model: str = "gpt-4o-mini"
+    vlm_api_key: SecretStr | None = None
+    vlm_timeout_s: float = 30.0
+    vlm_image_type: str = "image/jpeg"   # content type of the LOOK images sent to the VLM
 
     @property
     def resolved_database_url(self) -> str:

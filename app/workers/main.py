@@ -13,14 +13,19 @@ from app.workers.model import EmbeddedModels
 from app.workers.profiler import SimProfiler
 from app.workers.robot import SimRobot
 from app.workers.runner import Handler, Worker
+from app.workers.vlm import VlmModels
 
 ROLES = ("robot", "profiler", "model")
 
 
 def handlers_for(role: str, container: Container, backend: str = "sim") -> dict[str, Handler]:
-    """The handlers of a role on a backend (only the simulated cell is wired so far)."""
+    """The handlers of a role on a backend: `sim` for every role, `openai` for the model role."""
+    if role == "model" and backend == "openai":
+        return VlmModels.from_settings(container.settings, container.blobs,
+                                       container.catalog).handlers()
     if backend != "sim":
-        raise ValueError(f"backend '{backend}' is not available; use 'sim'")
+        choices = "'sim' or 'openai'" if role == "model" else "'sim'"
+        raise ValueError(f"backend '{backend}' is not available for role '{role}'; use {choices}")
     cell = SimCell(SimWorld(container.settings.world_path))
     scale = container.settings.sim_time_scale
     if role == "robot":
