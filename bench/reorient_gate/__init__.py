@@ -1,0 +1,1 @@
+"""Post-reorientation state admission with and without the correspondence gate (paper Table)."""
