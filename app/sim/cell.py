@@ -45,6 +45,30 @@ def _similarity(true_sig: dict[str, Any], sig: dict[str, Any]) -> float:
     return 0.08
 
 
+# A miscounted region (same feature types, a count off by one) scores this far below a true match;
+# a side view that also shows the top face (one spec face for two physical faces) scores its own
+# region this far below the top's.
+MISCOUNT_GAP, DUPLICATE_GAP = 0.02, 0.10
+
+
+def _miscounted(read: dict[str, Any], sig: dict[str, Any]) -> bool:
+    """Whether `sig` has the feature types of `read` with one count off by exactly one."""
+    a, b = read.get("features", {}), sig.get("features", {})
+    if not a or set(a) != set(b):
+        return False
+    diffs = sorted(abs(a[k] - b[k]) for k in a)
+    return diffs[-1] == 1 and sum(diffs) == 1
+
+
+def _without_counterbores(sig: dict[str, Any]) -> dict[str, Any]:
+    """A signature as read by a VLM that sees each counterbore as a plain hole."""
+    features = dict(sig.get("features", {}))
+    n = features.pop("counterbore", 0)
+    if n:
+        features["hole"] = features.get("hole", 0) + n
+    return {**sig, "features": features}
+
+
 @dataclass(frozen=True)
 class Observation:
     """What one simulated LOOK returns: the image bytes and where its draws came from."""
@@ -99,19 +123,45 @@ class SimCell:
             return {"face_Z9": 0.9, "not-a-region": 0.8}
         seen = json.loads(image)
         rng = draw(part.seed, "vlm", command_id)
+        # The noise and the swap come first in the stream, so with the confusion modes below
+        # off (their rates 0 draw nothing) every score is what it was before they existed.
+        noise = [rng.normal(0.0, f.vlm_noise) for _ in regions]
+        visible = seen["visible"]
+        extra = 1.0 + f.vlm_multiview_penalty * max(0, len(visible) - 1)
+        ids = sorted({reg["id"] for reg in regions})
+        swap = None
+        if visible and rng.random() < min(1.0, f.vlm_confusion_rate * extra):
+            swap = rng.choice(len(ids), size=2, replace=False)
+        reads = [(v["signature"], 0.0) for v in visible]
+        if visible and f.vlm_duplicate_face_rate > 0:
+            ix = self.index(part)
+            anchor = ix.spec.presentation.gate.anchor_slot
+            if (anchor not in {v["slot"] for v in visible}
+                    and rng.random() < min(1.0, f.vlm_duplicate_face_rate * extra)):
+                top = ix.configurations[part.configuration].assignment[anchor]
+                reads = [(ix.regions[top].signature.model_dump(), 0.0),
+                         *((r, DUPLICATE_GAP) for r, _ in reads)]
+        if f.vlm_missed_counterbore_rate > 0:
+            reads = [(_without_counterbores(r), d) if "counterbore" in r.get("features", {})
+                     and rng.random() < min(1.0, f.vlm_missed_counterbore_rate * extra)
+                     else (r, d) for r, d in reads]
+        miscount = (visible and f.vlm_miscount_rate > 0
+                    and rng.random() < min(1.0, f.vlm_miscount_rate * extra))
         scores: dict[str, Any] = {}
-        for reg in regions:
-            if not seen["visible"]:
+        for reg, e in zip(regions, noise, strict=True):
+            if not visible:
                 base = 0.05
             elif seen["quality"] == "blurred":
                 base = 0.5
             else:
-                base = max(_similarity(v["signature"], reg["signature"]) for v in seen["visible"])
-            scores[reg["id"]] = float(np.clip(base + rng.normal(0.0, f.vlm_noise), 0.0, 1.0))
-        if seen["visible"] and rng.random() < f.vlm_confusion_rate:
-            ids = sorted(scores)
-            a, b = rng.choice(len(ids), size=2, replace=False)
-            scores[ids[a]], scores[ids[b]] = scores[ids[b]], scores[ids[a]]
+                sig = reg["signature"]
+                base = max(_similarity(r, sig) - d for r, d in reads)
+                if miscount and any(_miscounted(r, sig) for r, _ in reads):
+                    base = max(base, _similarity(sig, sig) - MISCOUNT_GAP)
+            scores[reg["id"]] = float(np.clip(base + e, 0.0, 1.0))
+        if swap is not None:
+            a, b = ids[int(swap[0])], ids[int(swap[1])]
+            scores[a], scores[b] = scores[b], scores[a]
         return scores
 
     def reorient(self, serial: str, skill: str, command_id: str) -> tuple[str, dict[str, Any]]:

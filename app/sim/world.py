@@ -35,6 +35,10 @@ class SimFaults(BaseModel):
     vla_drop_rate: float = Field(default=0.0, ge=0, le=1)
     vlm_noise: float = Field(default=0.03, ge=0, le=0.5)
     vlm_confusion_rate: float = Field(default=0.0, ge=0, le=1)
+    vlm_miscount_rate: float = Field(default=0.0, ge=0, le=1)   # count off by one reads ~true
+    vlm_missed_counterbore_rate: float = Field(default=0.0, ge=0, le=1)  # read as plain holes
+    vlm_duplicate_face_rate: float = Field(default=0.0, ge=0, le=1)  # side view reads the top
+    vlm_multiview_penalty: float = Field(default=0.0, ge=0, le=5)  # x(1+k) per extra slot
     invalid_match_outputs: int = Field(default=0, ge=0)     # first k region matches name junk ids
     missing_rate: float = Field(default=0.002, ge=0, le=0.5)
     placement_jitter_mm: float = Field(default=0.3, ge=0, le=3)
