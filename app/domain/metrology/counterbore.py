@@ -26,8 +26,8 @@ from app.domain.metrology import failures as F
 from app.domain.metrology.drf import DatumFrame
 from app.domain.metrology.fit import PlaneCoefficients
 from app.domain.metrology.model import AdmissibilityParams, CounterboreGeometry
-from app.domain.metrology.openings import Opening
-from app.domain.metrology.operators import DepthResult, OpeningFit, fit_opening, recess_depth
+from app.domain.metrology.openings import Opening, fit_contour
+from app.domain.metrology.operators import DepthResult, OpeningFit, recess_depth
 from app.domain.metrology.reconstruction import HeightPopulations
 from app.domain.metrology.scan import ReturnCode
 from app.domain.metrology.segmentation import Segmentation, boundary_points, component_mask
@@ -145,15 +145,7 @@ def evaluate_counterbore(
             n2 = 1.0 + plane.a * plane.a + plane.b * plane.b
             pu, pv = points[:, 0] + r * plane.a / n2, points[:, 1] + r * plane.b / n2
             du, dv = frame.to_drf(pu, pv)
-            try:
-                inner = fit_opening(
-                    np.column_stack([du, dv]),
-                    pitch_mm=pitch,
-                    loss_scale_mm=params.circle_loss_scale_mm,
-                    inlier_mm=params.circle_inlier_mm,
-                )
-            except ValueError:
-                inner = None
+            inner = fit_contour(du, dv, pitch, params)
     nested = False
     if outer is not None and inner is not None:
         gap = float(

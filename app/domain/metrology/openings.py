@@ -35,6 +35,16 @@ from app.domain.metrology.support import Keepout
 from app.domain.metrology.window import Grid
 
 
+def fit_contour(du: np.ndarray, dv: np.ndarray, pitch_mm: float,
+                params: AdmissibilityParams) -> OpeningFit | None:
+    """Robust circle fit (eq. 18) of DRF contour points ``(K,)`` mm; None when degenerate."""
+    try:
+        return fit_opening(np.column_stack([du, dv]), pitch_mm=pitch_mm,
+                           loss_scale_mm=params.circle_loss_scale_mm,
+                           inlier_mm=params.circle_inlier_mm)
+    except ValueError:
+        return None
+
 @dataclass(frozen=True)
 class Opening:
     """A geometrically valid opening candidate: component, DRF descriptor, fit, edge contact.
@@ -130,15 +140,7 @@ def find_openings(
             points = contour_points(seg, comp, u, v)
             du, dv = frame.to_drf(points[:, 0], points[:, 1])
             if len(points) >= max(params.min_feature_samples, 3):
-                try:
-                    fit = fit_opening(
-                        np.column_stack([du, dv]),
-                        pitch_mm=pitch,
-                        loss_scale_mm=params.circle_loss_scale_mm,
-                        inlier_mm=params.circle_inlier_mm,
-                    )
-                except ValueError:
-                    fit = None
+                fit = fit_contour(du, dv, pitch, params)
         if fit is not None:
             centre = (fit.circle.center_u_mm, fit.circle.center_v_mm)
         else:
