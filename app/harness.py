@@ -46,12 +46,13 @@ class InProcessCell:
         """Release the ledger."""
         self.container.close()
 
-    def register(self, spec_name: str = "cube-l1") -> str:
-        """Store a shipped specification; returns its revision."""
-        stored, _ = self.container.catalog.register(spec_document(spec_name))
+    def register(self, spec_name: str | dict[str, Any] = "cube-l1") -> str:
+        """Store a shipped specification (by name) or a document; returns its revision."""
+        doc = spec_name if isinstance(spec_name, dict) else spec_document(spec_name)
+        stored, _ = self.container.catalog.register(doc)
         return stored.revision
 
-    def start(self, order_id: str, *, spec: str = "cube-l1",
+    def start(self, order_id: str, *, spec: str | dict[str, Any] = "cube-l1",
               specimen: str | dict[str, Any] = "conforming",
               configuration: str = "A-up.E-left", seed: int = 11,
               faults: dict[str, Any] | None = None, instruction: str = INSTRUCTION,
@@ -60,11 +61,12 @@ class InProcessCell:
         rev = self.register(spec)
         serial = f"P-{order_id}"
         built = specimen if isinstance(specimen, dict) else specimen_document(specimen)
-        self.world.place(new_part(serial, spec_document(spec), built,
+        doc = spec if isinstance(spec, dict) else spec_document(spec)
+        self.world.place(new_part(serial, doc, built,
                                   configuration, seed, SimFaults(**(faults or {}))))
         order = ev.WorkOrderAccepted(
             episode_id=episode_id_for(order_id), order_id=order_id, specification=rev,
-            specification_id=spec, instruction=instruction, part_serial=serial,
+            specification_id=str(doc["id"]), instruction=instruction, part_serial=serial,
             budgets=budgets or ev.Budgets())
         episode_id, _ = self.container.service.accept(order)
         return episode_id

@@ -165,7 +165,8 @@ def plan_scan(
     """Plan a scan of ``region``: Z window (eq. 14), sweep speed (eq. 15), patch and lead.
 
     The patch is the face grown by ``patch_margin_mm`` on every side (so datum edges and the
-    drop to the table are inside it); the lead-in/out covers ``lead_time_s`` at sweep speed.
+    drop to the table are inside it; a circular face's bounding square is grown, so its whole
+    rim, datum axis B, is); the lead-in/out covers ``lead_time_s`` at sweep speed.
     """
     if min(pitch_u_mm, pitch_v_mm, robot_speed_limit_mm_s) <= 0.0 or profile_points <= 0:
         raise AcquisitionInfeasible(

@@ -25,31 +25,57 @@ def predicted_signature(index: SpecIndex, config_id: str, views: tuple[str, ...]
     )
 
 
+def _view_appearance(index: SpecIndex, config_id: str, view: str) -> frozenset[tuple]:
+    assignment = index.configurations[config_id].assignment
+    return frozenset(_signature_key(index, assignment[s]) for s in index.looks[view].target_slots)
+
+
+def distinguishes(index: SpecIndex, x: str, y: str, views: tuple[str, ...]) -> bool:
+    """Whether the views' predicted appearances separate x from y under the score of eq. 12.
+
+    A view scores a configuration by its best-matching region among those it predicts in the
+    view's slots, so a view tells x from y only when no region it predicts under y looks like
+    one it predicts under x: their appearance sets are disjoint. For a one-slot view this is
+    plain inequality of the two signatures; a two-slot view that shares one visible face
+    between x and y scores both alike and separates nothing.
+    """
+    return any(_view_appearance(index, x, v).isdisjoint(_view_appearance(index, y, v))
+               for v in views)
+
+
+def indistinguishable(index: SpecIndex, views: tuple[str, ...]) -> tuple[str, str] | None:
+    """Two non-equivalent legal configurations the views cannot separate, or None."""
+    configs = tuple(index.configurations)
+    for i, x in enumerate(configs):
+        same = index.equivalence_class(x)
+        for y in configs[i + 1:]:
+            if y not in same and not distinguishes(index, x, y, views):
+                return x, y
+    return None
+
+
 def compile_look_set(index: SpecIndex) -> tuple[str, ...]:
     """V*(S) of eq. 11: the smallest LOOK subset separating all non-equivalent configurations.
 
-    Ties between subsets of one size go to the earliest in library order. When even the whole
-    library cannot separate two configurations, the whole library is returned: the gate's
-    margin test will then abstain on them rather than guess.
+    Among subsets of the smallest size, one that observes the gate's anchor slot wins (so the
+    anchor check of eq. 13 can run), then the highest total reliability weight, then the
+    earliest in library order. When even the whole library cannot separate two
+    configurations, the whole library is returned: the gate's margin test will then abstain on
+    them rather than guess.
     """
     library = tuple(v.id for v in index.spec.presentation.looks)
-    configs = tuple(index.configurations)
+    anchor = index.spec.presentation.gate.anchor_slot
     for size in range(1, len(library) + 1):
-        for subset in combinations(library, size):
-            if _separates(index, configs, subset):
-                return subset
+        fitting = [s for s in combinations(library, size) if _separates(index, s)]
+        if fitting:
+            return min(fitting, key=lambda s: (
+                not any(anchor in index.looks[v].target_slots for v in s),
+                -sum(index.looks[v].weight for v in s)))
     return library
 
 
-def _separates(index: SpecIndex, configs: tuple[str, ...], views: tuple[str, ...]) -> bool:
-    seen: dict[tuple, str] = {}
-    for x in configs:
-        sig = predicted_signature(index, x, views)
-        other = seen.get(sig)
-        if other is not None and other not in index.equivalence_class(x):
-            return False
-        seen[sig] = x
-    return True
+def _separates(index: SpecIndex, views: tuple[str, ...]) -> bool:
+    return indistinguishable(index, views) is None
 
 
 def score_configurations(
@@ -85,14 +111,22 @@ class GateDecision:
 
 
 def _anchor_ok(index: SpecIndex, x: str, observed: Mapping[str, RegionScores]) -> bool:
-    """A_t: reject x if it conflicts with a sufficiently strong anchor-slot observation."""
+    """A_t: reject x if it conflicts with a sufficiently strong anchor-slot observation.
+
+    A view of the anchor slot conflicts with x when its strongest region is one x does not
+    place in any of the view's slots and it outscores the region x places in the anchor slot
+    (a region x shows beside the anchor in a two-slot view is no conflict).
+    """
     gate = index.spec.presentation.gate
-    placed = index.configurations[x].assignment[gate.anchor_slot]
+    assignment = index.configurations[x].assignment
+    placed = assignment[gate.anchor_slot]
     for v, scores in observed.items():
-        if gate.anchor_slot not in index.looks[v].target_slots or not scores:
+        slots = index.looks[v].target_slots
+        if gate.anchor_slot not in slots or not scores:
             continue
         strongest = max(scores.items(), key=lambda kv: (kv[1], kv[0]))
-        if strongest[1] >= gate.anchor_strength and strongest[0] != placed:
+        in_view = {assignment[s] for s in slots}
+        if strongest[1] >= gate.anchor_strength and strongest[0] not in in_view:
             if scores.get(placed, 0.0) < strongest[1]:
                 return False
     return True

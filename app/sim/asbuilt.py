@@ -1,7 +1,8 @@
 """As-built geometry of a scanned face and the placement of its part (part frame, mm, rad).
 
-The part frame (a, b, c) has the face as the rectangle ``[0, size_u] x [0, size_v]`` at c = 0, c
-along the outward normal; features are recessed along -c, their depths measured from the host
+The part frame (a, b, c) has the face as the rectangle ``[0, size_u] x [0, size_v]`` (a circular
+face: the disc inscribed in it, centred at ``(size_u / 2, size_v / 2)``) at c = 0, c along the
+outward normal; features are recessed along -c, their depths measured from the host
 plane. Each recessed feature other than a dent is a :class:`Cavity`: nested prismatic levels
 (outermost first), each a convex outline with a floor. :mod:`app.sim.profiler` renders these
 objects; the specimen builders produce them.
@@ -113,7 +114,11 @@ class DentAsBuilt:
 
 @dataclass(frozen=True)
 class FaceAsBuilt:
-    """As-built face: size, features, saddle bow (peak-to-valley, mm), host-to-table height."""
+    """As-built face: size, features, saddle bow (peak-to-valley, mm), host-to-table height.
+
+    ``shape`` ``circle`` is a cylinder's end face: the disc of diameter ``size_u`` inscribed in
+    the bounding square (``size_u == size_v``); the saddle bow keeps its peak-to-valley on it.
+    """
 
     region_id: str
     size_u_mm: float
@@ -125,6 +130,19 @@ class FaceAsBuilt:
     grooves: tuple[GrooveAsBuilt, ...] = ()
     steps: tuple[StepAsBuilt, ...] = ()
     dents: tuple[DentAsBuilt, ...] = ()
+    shape: Literal["rectangle", "circle"] = "rectangle"
+
+    def __post_init__(self) -> None:
+        if self.shape == "circle" and self.size_u_mm != self.size_v_mm:
+            raise ValueError(f"circular face {self.region_id}: size_u and size_v must both be "
+                             "its diameter")
+
+    def on_face(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        """Bool: part-frame points ``a``, ``b`` (broadcast arrays, mm) lie on the face outline."""
+        if self.shape == "circle":
+            r = 0.5 * self.size_u_mm
+            return (a - r) ** 2 + (b - 0.5 * self.size_v_mm) ** 2 <= r * r
+        return (a >= 0.0) & (a <= self.size_u_mm) & (b >= 0.0) & (b <= self.size_v_mm)
 
     def bow_mm(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
         """Host deviation from its plane at part-frame ``a``, ``b`` (broadcast arrays, mm)."""

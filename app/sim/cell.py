@@ -115,8 +115,13 @@ class SimCell:
         return Observation(data, self._provenance(part, command_id))
 
     def match(self, serial: str, image: bytes, regions: list[dict[str, Any]],
-              command_id: str) -> dict[str, Any]:
-        """Per-region scores m_i(f) (eq. 12) from the simulated VLM, with its noise model."""
+              command_id: str, views_in_prompt: int = 1) -> dict[str, Any]:
+        """Per-region scores m_i(f) (eq. 12) from the simulated VLM, with its noise model.
+
+        `views_in_prompt` > 1 models a prompt that carries this image together with others
+        (direct whole-assignment judgment): every confusion mode's rate is multiplied by the
+        multi-view penalty once more per extra image, as it is per extra visible slot.
+        """
         part = self.world.update(serial, lambda p: p.model_copy(update={"matches": p.matches + 1}))
         f = part.faults
         if part.matches <= f.invalid_match_outputs:
@@ -127,7 +132,8 @@ class SimCell:
         # off (their rates 0 draw nothing) every score is what it was before they existed.
         noise = [rng.normal(0.0, f.vlm_noise) for _ in regions]
         visible = seen["visible"]
-        extra = 1.0 + f.vlm_multiview_penalty * max(0, len(visible) - 1)
+        extra = 1.0 + f.vlm_multiview_penalty * (max(0, len(visible) - 1)
+                                                 + max(0, views_in_prompt - 1))
         ids = sorted({reg["id"] for reg in regions})
         swap = None
         if visible and rng.random() < min(1.0, f.vlm_confusion_rate * extra):

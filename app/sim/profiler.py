@@ -1,14 +1,16 @@
 """Simulated line laser profiler (Keyence LJ-X8200-like) scanning one face of a part.
 
 Geometry: the as-built face lives in its part frame (a, b, c) — the rectangle
-``[0, size_u] x [0, size_v]`` at c = 0, c along the outward normal, features recessed along -c.
+``[0, size_u] x [0, size_v]``, or the disc inscribed in it for a circular face (a cylinder's
+end) — at c = 0, c along the outward normal, features recessed along -c.
 The part is placed with a deviation from nominal (:class:`Placement`): the part frame is rotated
 by ``R = Rz(yaw) Ry(-tilt_u) Rx(tilt_v)`` about the face centre and translated by
 ``(du, dv, z_offset)``, so ``z_offset`` is the host height at the face centre and ``tilt_u`` /
 ``tilt_v`` make the host rise along +u / +v (the residual tilt).
 
 Each sample is a vertical laser ray at scan-frame ``(u, v)``, intersected exactly with the tilted
-host plane, feature floors and the table. A ray belongs to a feature iff its intersection with
+host plane, feature floors and the table (a ray is on the face when its host-plane point is
+inside the face outline). A ray belongs to a feature iff its intersection with
 the host plane lies inside the feature's as-built outline; it then descends through the feature's
 nested outlines (a counterbore's seat, then its inner bore) and returns the floor it meets, or
 nothing if it meets a wall first (possible only with tilt) or the floor point is shadowed. Steps
@@ -150,7 +152,7 @@ class _Scene:
         self.face, self.pose, self.u, self.v = face, _Pose(face, placement), u, v
         self.table = placement.z_offset_mm - face.part_height_mm
         w, a, b = self.pose.hit(u[None, :], v[:, None], 0.0)
-        on_face = (a >= 0.0) & (a <= face.size_u_mm) & (b >= 0.0) & (b <= face.size_v_mm)
+        on_face = face.on_face(a, b)
         if face.flatness_bow_mm != 0.0:
             w = w + face.bow_mm(a, b)
         self.w = np.where(on_face, w, self.table)

@@ -126,7 +126,7 @@ def face_as_built(index: SpecIndex, specimen: Specimen, region_id: str) -> FaceA
     parts = [_as_built(f, built.features.get(f.id, FeatureDeviation()))
              for f in index.spec.features if f.region == region_id]
     return FaceAsBuilt(
-        region_id=region_id, size_u_mm=reg.size_u_mm, size_v_mm=reg.size_v_mm,
+        region_id=region_id, size_u_mm=reg.size_u_mm, size_v_mm=reg.size_v_mm, shape=reg.shape,
         holes=tuple(p for p in parts if isinstance(p, HoleAsBuilt)),
         flatness_bow_mm=built.flatness_bow_mm, part_height_mm=reg.height_mm,
         counterbores=tuple(p for p in parts if isinstance(p, CounterboreAsBuilt)),

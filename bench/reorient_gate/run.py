@@ -1,29 +1,29 @@
 """Post-reorientation state admission in the simulated cell, with and without the gate.
 
-The paper's protocol (Active Surface Correspondence, tab:correspondence-gate) on cube-l1 and its
-conforming specimen: each trial starts from a random admissible configuration in which a required
-region (face_A or face_B) is not scannable, commands the first skill of the shortest legal path
-(`skill_path`), lets the simulated VLA execute it with a realistic outcome mix, runs the compiled
-LOOK set through the simulated wrist camera and region-matching VLM, and asks two questions:
+The paper's protocol (Active Surface Correspondence, tab:correspondence-gate) over the eight L2
+workpieces of the benchmark world and their five task families, one execution per object-task
+pair (40 trials): the task is the family's first instruction and its expected face f_exp the
+first region of its ground-truth scope. Each trial starts from a random admissible configuration
+(any declared one) in which f_exp is not scannable and one skill exposes it, commands that skill,
+lets the simulated VLA execute it, runs the compiled LOOK set through the simulated wrist camera
+and region-matching VLM, and asks two questions:
 
 - gated: does `gate` release a configuration equivalent to the candidate (the commanded skill
-  applied to the start) in which the target is scannable? (`steps.run_gate`'s rule);
-- ungated: did the VLA report success?
+  applied to the start) in which f_exp is scannable? (`steps.run_gate`'s rule);
+- ungated: did the VLA report a completed action? (every completed action is admitted)
 
-Trials are classified by the world's true configuration after the motion: correct-face when the
-target is scannable there. Starts are drawn only where one skill exposes the target, the case in
-which the episode verifies the target region itself (`verify_region`); a first step of a longer
-path is verified against its intermediate configuration only. Class sizes follow the paper by
-quota sampling: trials are drawn until each class has its share of `--trials` (15/25 of 40);
-draws of an already full class are discarded and counted. Everything is seeded.
+Trials are classified by the world's true configuration after the motion: correct-face when
+f_exp is scannable there. The VLA's outcomes follow the paper's class sizes: a seeded
+permutation makes `--successes` (15) of the 40 executions succeed and the others fail as a
+wrong flip or no motion in the given mix (a wrong flip that happens to expose f_exp counts as
+correct-face). Everything is seeded.
 
-    .venv/bin/python -m bench.reorient_gate.run [--trials 40] [--seed 7]
+    .venv/bin/python -m bench.reorient_gate.run [--seed 7]
 """
 
 from __future__ import annotations
 
 import argparse
-import math
 import tempfile
 import time
 from collections import Counter
@@ -35,18 +35,19 @@ import numpy as np
 
 from app.domain.correspondence import compile_look_set, gate
 from app.domain.episode.route import skill_path
-from app.domain.spec import SpecIndex, parse_specification
-from app.harness import spec_document, specimen_document
+from app.domain.spec import SpecIndex
 from app.sim.cell import SimCell
 from app.sim.world import SimFaults, SimWorld, new_part
+from app.world import TASK_FAMILIES, Workpiece, load_world
+from bench.stats import rate
 
-TARGETS = ("face_A", "face_B")  # the cube-l1 regions that carry requirements
 OUTCOMES = ("success", "wrong_flip", "noop", "drop")
 PAPER = {"w/o correspondence gate": ((15, 15), (25, 25)),
          "w/ correspondence gate": ((14, 15), (2, 25))}
 PAPER_TEXT = ("paper: \"the ungated variant accepts all 15 correct-face states but also all 25 "
               "wrong-face states. The gate retains 14 of 15 correct states while reducing "
               "wrong-face admission to 2 of 25.\" (matched L2 executions)")
+GOAL = "goal: wrong-face admission <= 1/25 with correct-face acceptance >= 14/15"
 
 
 @dataclass(frozen=True)
@@ -63,27 +64,16 @@ class Trial:
     abstained: bool
 
 
-def wilson(k: int, n: int, z: float = 1.959964) -> tuple[float, float]:
-    """Wilson score 95 % interval for k successes in n trials ((nan, nan) when n = 0)."""
-    if n == 0:
-        return math.nan, math.nan
-    p = k / n
-    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
-    half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n)
-    return max(0.0, centre - half), min(1.0, centre + half)
-
-
-def one_step_starts(index: SpecIndex) -> list[tuple[str, str, str]]:
-    """(start, target, skill) where the target is not scannable and one skill exposes it."""
-    pairs = []
-    for target in TARGETS:
-        for x in index.configurations:
-            if target in index.scannable(x):
-                continue
-            found = skill_path(index, x, [target], frozenset())
-            if found is not None and len(found[0]) == 1:
-                pairs.append((x, target, found[0][0]))
-    return pairs
+def one_step_starts(index: SpecIndex, target: str) -> list[tuple[str, str]]:
+    """(start, skill) where the target is not scannable and one skill exposes it."""
+    starts = []
+    for x in index.configurations:
+        if target in index.scannable(x):
+            continue
+        found = skill_path(index, x, [target], frozenset())
+        if found is not None and len(found[0]) == 1:
+            starts.append((x, found[0][0]))
+    return starts
 
 
 def run_trial(cell: SimCell, index: SpecIndex, looks: tuple[str, ...], serial: str,
@@ -113,50 +103,52 @@ def run_trial(cell: SimCell, index: SpecIndex, looks: tuple[str, ...], serial: s
                  not decision.released)
 
 
+def outcomes(args: argparse.Namespace, n: int, rng: np.random.Generator) -> list[str]:
+    """The VLA outcome of each of n executions: `successes` successes, the rest failures."""
+    mix = np.array([args.wrong_flip, args.noop, args.drop], dtype=float)
+    failures = rng.choice(["wrong_flip", "noop", "drop"], size=n - args.successes,
+                          p=mix / mix.sum())
+    forced = ["success"] * args.successes + [str(o) for o in failures]
+    return [forced[i] for i in rng.permutation(n)]
+
+
 def sample(args: argparse.Namespace, workdir: Path) -> tuple[list[Trial], int]:
-    """Draw trials until both classes reach their quota; returns kept trials and discards."""
-    spec, specimen = spec_document("cube-l1"), specimen_document("conforming")
-    index = SpecIndex(parse_specification(spec))
-    looks = compile_look_set(index)
-    pairs = one_step_starts(index)
-    faults = SimFaults(vla_wrong_flip_rate=args.wrong_flip, vla_noop_rate=args.noop,
-                       vla_drop_rate=args.drop, vlm_noise=args.vlm_noise,
-                       vlm_confusion_rate=args.confusion)
-    cell = SimCell(SimWorld(workdir / "world.sqlite"))
+    """One trial per L2 object and task family; returns the trials and 0 discards."""
+    pieces: list[Workpiece] = [w for w in load_world() if w.entry.tier == "L2"]
+    units = [(w, next(t for t in w.entry.tasks if t.family == fam))
+             for w in pieces for fam in TASK_FAMILIES]
     rng = np.random.default_rng(args.seed)
-    quota = {True: round(args.trials * 15 / 40), False: args.trials - round(args.trials * 15 / 40)}
-    kept: list[Trial] = []
-    discarded = 0
-    for i in range(args.max_draws):
-        if all(sum(t.correct_face == c for t in kept) >= q for c, q in quota.items()):
-            break
-        start, target, skill = pairs[int(rng.integers(len(pairs)))]
-        serial = f"RG-{i:04d}"
-        cell.world.place(new_part(serial, spec, specimen, start, int(rng.integers(2**31)),
-                                  faults))
-        trial = run_trial(cell, index, looks, serial, start, target, skill)
-        if sum(t.correct_face == trial.correct_face for t in kept) < quota[trial.correct_face]:
-            kept.append(trial)
-        else:
-            discarded += 1
-    return kept, discarded
+    forced = outcomes(args, len(units), rng)
+    cell = SimCell(SimWorld(workdir / "world.sqlite"))
+    trials = []
+    for i, ((w, task), outcome) in enumerate(zip(units, forced, strict=True)):
+        target = next(r for r in (w.index.requirements[q].region for q in task.scope) if r)
+        starts = one_step_starts(w.index, target)
+        start, skill = starts[int(rng.integers(len(starts)))]
+        faults = SimFaults(reorient_outcomes=(outcome,), vlm_noise=args.vlm_noise,
+                           vlm_confusion_rate=args.confusion,
+                           vlm_miscount_rate=args.miscount,
+                           vlm_missed_counterbore_rate=args.missed_counterbore,
+                           vlm_duplicate_face_rate=args.duplicate_face,
+                           vlm_multiview_penalty=args.multiview_penalty)
+        serial = f"RG-{i:03d}-{w.name}-{task.id}"
+        cell.world.place(new_part(serial, dict(w.spec_document), dict(w.specimen_document),
+                                  start, int(rng.integers(2**31)), faults))
+        trials.append(run_trial(cell, w.index, compile_look_set(w.index), serial, start,
+                                target, skill))
+    return trials, 0
 
 
-def rate(k: int, n: int) -> str:
-    """`k/n  rate [lo, hi]` with the Wilson 95 % interval."""
-    lo, hi = wilson(k, n)
-    return f"{k:>2}/{n:<2} {k / n if n else math.nan:5.2f} [{lo:.2f}, {hi:.2f}]"
-
-
-def report(trials: list[Trial], discarded: int, args: argparse.Namespace) -> None:
+def report(trials: list[Trial], args: argparse.Namespace) -> None:
     """Print the admission table beside the paper's, the outcome breakdown and abstentions."""
     correct = [t for t in trials if t.correct_face]
     wrong = [t for t in trials if not t.correct_face]
-    print(f"outcome mix: success {1 - args.wrong_flip - args.noop - args.drop:.2f}, wrong_flip "
-          f"{args.wrong_flip:.2f}, noop {args.noop:.2f}, drop {args.drop:.2f}; vlm_noise "
-          f"{args.vlm_noise:.3f}, vlm_confusion_rate {args.confusion:.3f}; seed {args.seed}")
-    print(f"trials kept {len(trials)} (correct-face {len(correct)}, wrong-face {len(wrong)}), "
-          f"quota-sampled; {discarded} draws of a full class discarded\n")
+    print(f"{len(trials)} trials (8 L2 workpieces x T1-T5); VLA: {args.successes} successes, "
+          f"failures wrong_flip:noop:drop = {args.wrong_flip}:{args.noop}:{args.drop}; VLM noise "
+          f"{args.vlm_noise:.3f}, swap {args.confusion}, miscount {args.miscount}, missed "
+          f"counterbore {args.missed_counterbore}, duplicate face {args.duplicate_face}, "
+          f"multi-view penalty {args.multiview_penalty}; seed {args.seed}")
+    print(f"correct-face {len(correct)}, wrong-face {len(wrong)}\n")
     head = f"{'method':<26}{'correct-face acceptance':<30}{'wrong-face admission':<30}paper"
     print(head)
     print("-" * len(head))
@@ -167,7 +159,7 @@ def report(trials: list[Trial], discarded: int, args: argparse.Namespace) -> Non
         (pk, pn), (qk, qn) = PAPER[name]
         print(f"{name:<26}{rate(ok, len(correct)):<30}{rate(bad, len(wrong)):<30}"
               f"{pk}/{pn}, {qk}/{qn}")
-    print(f"\n{PAPER_TEXT}\n")
+    print(f"\n{PAPER_TEXT}\n{GOAL}\n")
     print(f"{'VLA outcome':<12}{'n':>4}{'correct':>9}{'wrong':>7}{'ungated acc':>13}"
           f"{'gated acc':>11}{'abstained':>11}")
     by = Counter(t.outcome for t in trials)
@@ -187,19 +179,22 @@ def report(trials: list[Trial], discarded: int, args: argparse.Namespace) -> Non
 def main() -> None:
     """Parse arguments, run the seeded trials in a temporary world and print the tables."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--trials", type=int, default=40, help="kept trials (15/40 correct)")
     parser.add_argument("--seed", type=int, default=7)
-    parser.add_argument("--wrong-flip", type=float, default=0.25)
-    parser.add_argument("--noop", type=float, default=0.10)
-    parser.add_argument("--drop", type=float, default=0.05)
+    parser.add_argument("--successes", type=int, default=15, help="VLA successes of 40")
+    parser.add_argument("--wrong-flip", type=float, default=0.6)
+    parser.add_argument("--noop", type=float, default=0.4)
+    parser.add_argument("--drop", type=float, default=0.0)
     parser.add_argument("--vlm-noise", type=float, default=SimFaults().vlm_noise)
-    parser.add_argument("--confusion", type=float, default=0.05, help="vlm_confusion_rate")
-    parser.add_argument("--max-draws", type=int, default=2000)
+    parser.add_argument("--confusion", type=float, default=0.02, help="random score swap")
+    parser.add_argument("--miscount", type=float, default=0.05)
+    parser.add_argument("--missed-counterbore", type=float, default=0.05)
+    parser.add_argument("--duplicate-face", type=float, default=0.30)
+    parser.add_argument("--multiview-penalty", type=float, default=1.0)
     args = parser.parse_args()
     t0 = time.perf_counter()
     with tempfile.TemporaryDirectory(prefix="reorient-gate-") as tmp:
-        trials, discarded = sample(args, Path(tmp))
-    report(trials, discarded, args)
+        trials, _ = sample(args, Path(tmp))
+    report(trials, args)
     print(f"run time {time.perf_counter() - t0:.1f} s")
 
 

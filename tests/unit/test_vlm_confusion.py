@@ -108,11 +108,11 @@ def test_a_view_showing_several_slots_errs_more_often(tmp_path: Path) -> None:
 
 def test_the_gate_withholds_what_direct_judgment_gets_wrong_on_a_duplicate_face(
         tmp_path: Path) -> None:
-    # Truth A-up.D-left; the side view reads face_A too. No legal configuration has face_A in
-    # two slots, so direct judgment falls back to the first declared A-up configuration.
+    # Truth A-up.D-left; the side view reads face_A too: direct judgment's assignment maps two
+    # physical faces to one specification face, which it releases as a (wrong) answer.
     cell, ix = cell_with(tmp_path, "A-up.D-left", vlm_noise=0.01, vlm_duplicate_face_rate=1.0)
     for command in COMMANDS:
         observed = {v: scores(cell, ix, v, f"{command}-{v}") for v in ("look_top", "look_left")}
-        assert direct_judgment(ix, observed) == "A-up.E-left"
+        assert direct_judgment(ix, observed) is None
         decision = gate(ix, observed)
         assert decision.configuration in (None, "A-up.D-left")

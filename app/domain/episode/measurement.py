@@ -37,7 +37,11 @@ def _f(value: float | None) -> float:
 
 
 def region_geometry(index: SpecIndex, region_id: str) -> RegionGeometry:
-    """The nominal geometry of a region: every designed feature on it, by type."""
+    """The nominal geometry of a region: its outline, every designed feature on it, by type.
+
+    A circular region's clocking feature is the one its `feature` datum names (validation
+    allows one per region).
+    """
     reg = index.regions[region_id]
     on = [f for f in index.spec.features if f.region == region_id]
     holes = tuple(HoleGeometry(f.id, _f(f.center_u_mm), _f(f.center_v_mm), _f(f.diameter_mm),
@@ -50,15 +54,19 @@ def region_geometry(index: SpecIndex, region_id: str) -> RegionGeometry:
         _f(f.depth_mm), f.angle_deg) for f in on if f.type == "groove")
     steps = tuple(StepGeometry(f.id, f.axis or "u", _f(f.boundary_mm), _f(f.height_mm))
                   for f in on if f.type == "step")
+    clocking = next((d.feature for d in index.spec.datums
+                     if d.region == region_id and d.primitive == "feature"), None)
     return RegionGeometry(region_id, reg.size_u_mm, reg.size_v_mm, holes,
-                          counterbores=bores, grooves=grooves, steps=steps)
+                          counterbores=bores, grooves=grooves, steps=steps, shape=reg.shape,
+                          clocking_feature=clocking if reg.shape == "circle" else None)
 
 
 def tasks(index: SpecIndex, requirement_ids: Sequence[str]) -> tuple[MeasurementTask, ...]:
     """Measurement tasks for requirements, in the given order.
 
     The metrology names datum roles of the region frame: A = primary plane, B = the v_min
-    edge, C = the u_min edge; the specification's own datum identifiers map onto them.
+    edge (a circular region: its boundary's axis), C = the u_min edge (a circular region: the
+    clocking feature); the specification's own datum identifiers map onto them.
     """
     datums = {d.id: d for d in index.spec.datums}
     out = []
@@ -71,7 +79,8 @@ def tasks(index: SpecIndex, requirement_ids: Sequence[str]) -> tuple[Measurement
     return tuple(out)
 
 
-_ROLE = {("plane", None): "A", ("edge", "v_min"): "B", ("edge", "u_min"): "C"}
+_ROLE = {("plane", None): "A", ("edge", "v_min"): "B", ("edge", "u_min"): "C",
+         ("axis", None): "B", ("feature", None): "C"}
 
 
 def register(scans: Sequence[HeightMap], *, pose_sync: bool = True) -> HeightMap:

@@ -44,9 +44,15 @@ def _host_may_be_below(
     """
     if plane is None:
         return True
-    corners_u = np.array([0.0, region.host_size_u_mm, region.host_size_u_mm, 0.0])
-    corners_v = np.array([0.0, 0.0, region.host_size_v_mm, region.host_size_v_mm])
-    lowest = float(plane.evaluate(corners_u, corners_v).min())
+    if region.circular:
+        # A plane's lowest point on a disc lies on its rim, down the gradient.
+        cu, cv = region.center_mm
+        slope = float(np.hypot(plane.a, plane.b))
+        lowest = float(plane.evaluate(np.asarray(cu), np.asarray(cv))) - region.radius_mm * slope
+    else:
+        corners_u = np.array([0.0, region.host_size_u_mm, region.host_size_u_mm, 0.0])
+        corners_v = np.array([0.0, 0.0, region.host_size_v_mm, region.host_size_v_mm])
+        lowest = float(plane.evaluate(corners_u, corners_v).min())
     return lowest - band_mm <= scan.meta.z_low_mm
 
 

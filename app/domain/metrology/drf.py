@@ -1,5 +1,8 @@
 """Datum reference frame construction, paper eq. 16 (3-2-1: plane A, edge B, edge C).
 
+This module frames rectangular faces; a circular face (plane | axis | feature) is framed by
+:mod:`app.domain.metrology.drf_axis` into the same :class:`DatumFrame`.
+
 Primary A is the fitted host plane: it supplies the normal and the in-plane chart. Secondary B
 is the face edge nominally at v = 0, found where the host surface drops off towards the table;
 its fitted direction fixes the u axis. Tertiary C is the edge nominally at u = 0; its
@@ -34,7 +37,13 @@ _QUANTISATION_BAND = 0.6
 
 @dataclass(frozen=True)
 class DatumFrame:
-    """Rigid in-plane frame on chart ``chart``: DRF (u, v) = rotate(x - origin) by -yaw."""
+    """Rigid in-plane frame on chart ``chart``: DRF (u, v) = rotate(x - origin) by -yaw.
+
+    ``clocked`` is False when no tertiary datum fixed the rotation (a circular face without a
+    clocking feature keeps the commanded one): no requirement referencing C can use the frame.
+    ``fallback`` is the trusted part of an invalid frame (a fitted axis with the clocking found,
+    else the commanded one), used only to locate evidence; None means the commanded placement.
+    """
 
     chart: PlaneChart
     origin_s_mm: float
@@ -43,6 +52,8 @@ class DatumFrame:
     valid: bool
     failures: tuple[str, ...] = ()
     diagnostics: Mapping[str, float] = field(default_factory=dict)
+    clocked: bool = True
+    fallback: DatumFrame | None = None
 
     def to_drf(self, u: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Scan-frame (u, v) mm → DRF (u, v) mm (broadcast arrays), eq. 16."""
@@ -87,6 +98,13 @@ class DatumFrame:
 def nominal_frame(chart: PlaneChart) -> DatumFrame:
     """The commanded placement taken as the frame; used only to locate evidence when invalid."""
     return DatumFrame(chart=chart, origin_s_mm=0.0, origin_t_mm=0.0, yaw_rad=0.0, valid=False)
+
+
+def evidence_frame(drf: DatumFrame) -> DatumFrame:
+    """The frame evidence is located in: the DRF if valid, else its fallback or the commanded."""
+    if drf.valid:
+        return drf
+    return drf.fallback if drf.fallback is not None else nominal_frame(drf.chart)
 
 
 @dataclass(frozen=True, eq=False)

@@ -1,9 +1,10 @@
 """Flatness of the host face: evaluation domain, interior coverage and the robust band.
 
-The domain is the host support region in the DRF (the face, less any lower tread) minus an edge
-band and every designed feature grown by a margin (its basic footprint and, when associated, its
-fitted one). Only host-population samples inside it are used (missing returns are excluded by
-construction). The same domain bounds the recessed-defect search (``defect.py``).
+The domain is the host support region in the DRF (the face — a circular face's disc — less any
+lower tread) minus an edge band and every designed feature grown by a margin (its basic
+footprint and, when associated, its fitted one). Only host-population samples inside it are used
+(missing returns are excluded by construction). The same domain bounds the recessed-defect
+search (``defect.py``).
 """
 
 from __future__ import annotations
@@ -17,7 +18,7 @@ from app.domain.metrology.admissibility import flatness_failures
 from app.domain.metrology.drf import DatumFrame
 from app.domain.metrology.fit import fit_plane
 from app.domain.metrology.model import AdmissibilityParams, RegionGeometry
-from app.domain.metrology.openings import footprint_truncated
+from app.domain.metrology.openings import domain_truncated
 from app.domain.metrology.operators import tail_quantiles
 from app.domain.metrology.reconstruction import HeightPopulations
 from app.domain.metrology.support import (
@@ -26,6 +27,7 @@ from app.domain.metrology.support import (
     domain_area,
     domain_mask,
     host_box,
+    host_disc,
     sample_area,
 )
 from app.domain.metrology.window import Grid
@@ -60,16 +62,12 @@ def host_domain(
 ) -> HostDomain:
     """The flatness / defect domain; ``fitted`` are measured feature footprints (+ margin)."""
     band = params.edge_band_mm + (0.0 if frame.valid else params.placement_margin_mm)
-    box = host_box(region, band)
+    box, disc = host_box(region, band), host_disc(region, band)
     keepouts = [*designed_keepouts(region, params.feature_margin_mm), *fitted]
-    half_u, half_v = 0.5 * (box[1] - box[0]), 0.5 * (box[3] - box[2])
-    truncated = footprint_truncated(
-        grid, frame, 0.5 * (box[0] + box[1]), 0.5 * (box[2] + box[3]), half_u, half_v, 0.0
-    )
     return HostDomain(
-        mask=domain_mask(grid, frame, box, keepouts),
-        area_mm2=domain_area(box, keepouts),
-        truncated=truncated,
+        mask=domain_mask(grid, frame, box, keepouts, disc),
+        area_mm2=domain_area(box, keepouts, disc),
+        truncated=domain_truncated(grid, frame, box, disc),
     )
 
 

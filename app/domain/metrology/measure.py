@@ -23,7 +23,8 @@ from app.domain.metrology.admissibility import (
     scan_gates,
 )
 from app.domain.metrology.counterbore import CounterboreEvaluation, evaluate_counterbore
-from app.domain.metrology.drf import DatumFrame, build_drf, nominal_frame
+from app.domain.metrology.drf import DatumFrame, build_drf, evidence_frame
+from app.domain.metrology.drf_axis import build_axis_drf
 from app.domain.metrology.flatness import HostDomain, host_domain
 from app.domain.metrology.groove import GrooveEvaluation, evaluate_groove
 from app.domain.metrology.model import (
@@ -94,7 +95,7 @@ def _check_tasks(region: RegionGeometry, tasks: Sequence[MeasurementTask]) -> No
         if kind not in _REGION_LEVEL and task.feature_id is None:
             raise ValueError(f"{rid}: {kind} needs a feature_id")
         if len(task.datums) > _MAX_DATUMS:
-            raise ValueError(f"{rid}: at most 3 datums (plane, edge, edge)")
+            raise ValueError(f"{rid}: at most 3 datums (plane, edge, edge | plane, axis, feature)")
         feature = _kind(region, task.feature_id) if task.feature_id else None
         if feature is not None and kind not in _KINDS[feature]:
             raise ValueError(f"{rid}: {kind} does not apply to {feature} {task.feature_id}")
@@ -140,15 +141,18 @@ def reconstruct_scene(
     )
     gates = scan_gates(grid, region, plane.coefficients, params, footprint)
     chart = PlaneChart.of(plane.coefficients)
-    if plane.coefficients is not None:
-        drf = build_drf(grid, populations.host, region, chart, params)
-    else:
-        drf = DatumFrame(chart, 0.0, 0.0, 0.0, False, (F.DRF_INVALID,))
-    frame = drf if drf.valid else nominal_frame(chart)
     pixel_area = grid.meta.pitch_u_mm * grid.meta.pitch_v_mm
     segmentation = segment_non_host(
         populations.host, max(1, int(np.ceil(params.min_opening_area_mm2 / pixel_area)))
     )
+    if plane.coefficients is None:
+        drf = DatumFrame(chart, 0.0, 0.0, 0.0, False, (F.DRF_INVALID,),
+                         clocked=not region.circular)
+    elif region.circular:
+        drf = build_axis_drf(grid, populations.host, segmentation, region, chart, params)
+    else:
+        drf = build_drf(grid, populations.host, region, chart, params)
+    frame = evidence_frame(drf)
     return Scene(
         grid=grid,
         region=region,

@@ -2,7 +2,9 @@
 
 All lengths are mm in the region frame: the inspected face is the rectangle
 ``[0, size_u] x [0, size_v]`` with its nominal corner at the origin, u along datum edge B,
-v along datum edge C, w along the outward normal (w = 0 on the nominal host surface).
+v along datum edge C, w along the outward normal (w = 0 on the nominal host surface). A circular
+face (a cylinder's end) is the disc inscribed in that square, centred at ``(size_u / 2,
+size_v / 2)``: its boundary's axis fixes the origin and a clocking feature the u direction.
 """
 
 from __future__ import annotations
@@ -118,13 +120,18 @@ class StepGeometry:
             raise ValueError(f"{self.feature_id}: needs axis u|v, boundary > 0 and height > 0")
 
 
+Shape = Literal["rectangle", "circle"]
+
+
 @dataclass(frozen=True)
 class RegionGeometry:
     """Nominal geometry of one inspected face: a planar host, its openings, grooves and steps.
 
     With a step the host is the higher support region (``u`` or ``v`` at most the boundary);
     datum edges B (v_min) and C (u_min) stay where they are, and every designed opening or
-    groove lies on the host region.
+    groove lies on the host region. A ``circle`` face is framed plane | axis | feature: B is the
+    axis of its circular boundary, C the hole or counterbore ``clocking_feature`` (None: the
+    commanded clocking is kept and no requirement can reference C).
     """
 
     region_id: str
@@ -134,6 +141,36 @@ class RegionGeometry:
     counterbores: tuple[CounterboreGeometry, ...] = ()
     grooves: tuple[GrooveGeometry, ...] = ()
     steps: tuple[StepGeometry, ...] = ()
+    shape: Shape = "rectangle"
+    clocking_feature: str | None = None
+
+    def __post_init__(self) -> None:
+        if self.shape not in ("rectangle", "circle"):
+            raise ValueError(f"{self.region_id}: shape must be rectangle or circle")
+        if self.shape == "circle" and abs(self.size_u_mm - self.size_v_mm) > 1e-9:
+            raise ValueError(f"{self.region_id}: a circular face has size_u == size_v")
+        if self.clocking_feature is not None and (
+            self.shape != "circle"
+            or (self.hole(self.clocking_feature) is None
+                and self.counterbore(self.clocking_feature) is None)
+        ):
+            raise ValueError(f"{self.region_id}: the clocking feature must be a hole or "
+                             "counterbore of a circular face")
+
+    @property
+    def circular(self) -> bool:
+        """Whether the face is a disc (framed by its boundary's axis)."""
+        return self.shape == "circle"
+
+    @property
+    def radius_mm(self) -> float:
+        """Nominal radius of a circular face (half its size), mm."""
+        return 0.5 * min(self.size_u_mm, self.size_v_mm)
+
+    @property
+    def center_mm(self) -> tuple[float, float]:
+        """Region-frame centre of the face's bounding square ``(size_u / 2, size_v / 2)``, mm."""
+        return 0.5 * self.size_u_mm, 0.5 * self.size_v_mm
 
     def hole(self, feature_id: str) -> HoleGeometry | None:
         """The hole with this identifier, or None when the region has no such feature."""
@@ -170,7 +207,8 @@ class MeasurementTask:
     """One requirement to evaluate on the region (``feature_id`` None for face-level ones).
 
     ``datums`` is the ordered datum reference of the requirement by specification label; the
-    roles are positional: primary = host plane, secondary = v_min edge, tertiary = u_min edge.
+    roles are positional: primary = host plane, secondary = v_min edge, tertiary = u_min edge
+    (on a circular face: the boundary's axis and the clocking feature).
     """
 
     requirement_id: str
@@ -194,7 +232,13 @@ class AdmissibilityParams:
     population from recessed/raised samples).
     Datums: edges searched within ``datum_search_mm`` of their nominal line, ``datum_inset_mm``
     away from the corners; ``min_datum_points``, ``min_datum_spread_fraction``,
-    ``max_datum_line_rms_mm``, ``max_datum_perpendicularity_rad``.
+    ``max_datum_line_rms_mm``, ``max_datum_perpendicularity_rad``. A circular face's axis (B)
+    is fitted to boundary samples within ``datum_search_mm`` of the nominal circle: at least
+    ``min_datum_points`` inliers (band ``circle_inlier_mm``, fraction
+    ``min_circle_inlier_fraction``), rms at most ``max_datum_circle_rms_mm``, angular coverage at
+    least ``min_datum_arc_coverage`` with no gap above ``max_contour_gap_deg``; its clocking
+    feature (C) is the one circular opening within ``association_radius_mm`` of its nominal
+    distance from the axis and ``clocking_search_deg`` of its nominal direction.
     Openings: ``min_opening_area_mm2`` (noise filter for components); ``association_radius_mm``
     (N_r, eq. 17); circle loss knee ``circle_loss_scale_mm`` and radial inlier band
     ``circle_inlier_mm`` (eq. 18); ``max_circle_rms_mm`` and ``min_circle_inlier_fraction``;
@@ -232,6 +276,9 @@ class AdmissibilityParams:
     min_datum_spread_fraction: float = 0.5
     max_datum_line_rms_mm: float = 0.010
     max_datum_perpendicularity_rad: float = 0.005
+    max_datum_circle_rms_mm: float = 0.010
+    min_datum_arc_coverage: float = 0.9
+    clocking_search_deg: float = 10.0
     min_opening_area_mm2: float = 0.05
     association_radius_mm: float = 1.0
     circle_loss_scale_mm: float = 0.02
@@ -259,7 +306,6 @@ class AdmissibilityParams:
     step_band_mm: float = 1.0
     min_step_coverage: float = 0.5
     accepted_calibrations: tuple[str, ...] = ()
-
 
 
 @dataclass(frozen=True)

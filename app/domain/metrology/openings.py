@@ -31,7 +31,7 @@ from app.domain.metrology.segmentation import (
     component_pixels,
     contour_points,
 )
-from app.domain.metrology.support import Keepout
+from app.domain.metrology.support import Box, Keepout
 from app.domain.metrology.window import Grid
 
 
@@ -81,16 +81,22 @@ def _is_exterior(
 ) -> bool:
     """True when the component reaches outside the face: the table ring, not an opening."""
     u, v = scan.u_coords(), scan.v_coords()
+    lo, hi_u, hi_v = -tolerance_mm, region.size_u_mm + tolerance_mm, region.size_v_mm + tolerance_mm
+    (mid_u, mid_v), reach = region.center_mm, region.radius_mm + tolerance_mm
+
+    def beyond(pu: np.ndarray, pv: np.ndarray) -> np.ndarray:
+        if region.circular:
+            return np.hypot(pu - mid_u, pv - mid_v) > reach
+        return (pu < lo) | (pu > hi_u) | (pv < lo) | (pv > hi_v)
+
     corner_u = np.array([u[comp.col_start], u[comp.col_stop - 1]])[None, :]
     corner_v = np.array([v[comp.row_start], v[comp.row_stop - 1]])[:, None]
-    cu, cv = frame.to_drf(corner_u, corner_v)
-    lo, hi_u, hi_v = -tolerance_mm, region.size_u_mm + tolerance_mm, region.size_v_mm + tolerance_mm
-    if cu.min() >= lo and cu.max() <= hi_u and cv.min() >= lo and cv.max() <= hi_v:
+    # The face is convex: a component whose bounding box corners are on it lies on it.
+    if not beyond(*frame.to_drf(corner_u, corner_v)).any():
         return False
 
     def outside(rows: np.ndarray, cols: np.ndarray) -> bool:
-        pu, pv = frame.to_drf(u[cols], v[rows])
-        return bool(np.any((pu < lo) | (pu > hi_u) | (pv < lo) | (pv > hi_v)))
+        return bool(np.any(beyond(*frame.to_drf(u[cols], v[rows]))))
 
     # The table ring reaches the window border far outside the face: its border pixels decide
     # without visiting the whole component.
@@ -177,6 +183,24 @@ def footprint_truncated(
         or sv.min() < v[0] + margin_mm
         or sv.max() > v[-1] - margin_mm
     )
+
+
+def domain_truncated(scan: Grid, frame: DatumFrame, box: Box, within: Keepout | None) -> bool:
+    """True when the DRF domain ``box`` (clipped to the disc ``within``) is cut by the map edge.
+
+    The clipped domain is inside the map when either the box or the disc is; a disc's scan
+    footprint lies within its radius of its centre (the scan sees plane lengths foreshortened).
+    """
+    half_u, half_v = 0.5 * (box[1] - box[0]), 0.5 * (box[3] - box[2])
+    centre_u, centre_v = 0.5 * (box[0] + box[1]), 0.5 * (box[2] + box[3])
+    if not footprint_truncated(scan, frame, centre_u, centre_v, half_u, half_v, 0.0):
+        return False
+    if within is None:
+        return True
+    su, sv = frame.from_drf(np.asarray(within.center_u_mm), np.asarray(within.center_v_mm))
+    u, v, r = scan.u_coords(), scan.v_coords(), within.reach_mm
+    return bool(float(su) - r < u[0] or float(su) + r > u[-1]
+                or float(sv) - r < v[0] or float(sv) + r > v[-1])
 
 
 def locate_circular(

@@ -34,7 +34,7 @@ Details = Mapping[str, float | int | None]
 
 @dataclass(frozen=True)
 class Scene:
-    """Everything the tasks of one scan share (``frame`` is ``drf`` or the nominal fallback)."""
+    """Everything the tasks of one scan share (``frame`` is ``drf`` or its fallback, eq. 16)."""
 
     grid: ScanWindow
     region: RegionGeometry
@@ -68,6 +68,11 @@ def depends_on_drf(task: MeasurementTask) -> bool:
     return task.characteristic in LOCATED or len(task.datums) > 1
 
 
+def needs_clocking(task: MeasurementTask) -> bool:
+    """Whether the tertiary datum C matters: a position, or a task referencing three datums."""
+    return task.characteristic == "true_position" or len(task.datums) > 2
+
+
 def record(
     task: MeasurementTask,
     scene: Scene,
@@ -79,6 +84,10 @@ def record(
     failures = set(own) | scene.scan_failures
     if depends_on_drf(task):
         failures |= set(scene.drf.failures)
+    # A frame whose rotation no datum fixed (a circular face without a clocking feature) cannot
+    # serve a requirement referencing C.
+    if needs_clocking(task) and not scene.drf.clocked:
+        failures.add(F.DRF_INVALID)
     codes = F.ordered(failures)
     return Measurement(
         requirement_id=task.requirement_id,

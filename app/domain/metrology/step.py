@@ -1,11 +1,11 @@
 """Step height: the absolute median offset between two support regions in one DRF.
 
 With a step along u (v), the host support region is ``u <= boundary - step_band`` and the lower
-tread ``u >= boundary + step_band`` (v likewise), each inside the face less the edge band and
-every designed feature grown by its margin. Both use all valid samples (not only the host
-population: the tread is, by design, far from it); heights are normal distances to the host
-plane, so the value is ``|Q_0.50(host) - Q_0.50(tread)|`` in the common frame (paper §Operator
-Library).
+tread ``u >= boundary + step_band`` (v likewise), each inside the face (a circular face: its
+disc) less the edge band and every designed feature grown by its margin. Both use all valid
+samples (not only the host population: the tread is, by design, far from it); heights are normal
+distances to the host plane, so the value is ``|Q_0.50(host) - Q_0.50(tread)|`` in the common
+frame (paper §Operator Library).
 """
 
 from __future__ import annotations
@@ -18,7 +18,7 @@ from app.domain.metrology import failures as F
 from app.domain.metrology.drf import DatumFrame
 from app.domain.metrology.fit import PlaneCoefficients, fit_plane
 from app.domain.metrology.model import AdmissibilityParams, RegionGeometry, StepGeometry
-from app.domain.metrology.openings import footprint_truncated
+from app.domain.metrology.openings import domain_truncated
 from app.domain.metrology.operators import step_height
 from app.domain.metrology.reconstruction import HeightPopulations
 from app.domain.metrology.scan import ReturnCode
@@ -27,6 +27,7 @@ from app.domain.metrology.support import (
     designed_keepouts,
     domain_area,
     domain_mask,
+    host_disc,
     sample_area,
 )
 from app.domain.metrology.window import Grid
@@ -81,21 +82,19 @@ def evaluate_step(
     failures: set[str] = set()
     details: dict[str, float] = {}
     heights = []
+    disc = host_disc(region, band)
     for name, box in zip(
         ("host", "tread"), _boxes(region, step, band, params.step_band_mm), strict=True
     ):
-        mask = domain_mask(grid, frame, box, keepouts)
+        mask = domain_mask(grid, frame, box, keepouts, disc)
         samples = mask & populations.valid
-        area = domain_area(box, keepouts)
+        area = domain_area(box, keepouts, disc)
         coverage = sample_area(samples, grid, frame) / area if area > 0.0 else 0.0
         n_box = int(np.count_nonzero(mask))
         below = float(np.count_nonzero(grid.code[mask] == ReturnCode.BELOW_RANGE)) / max(n_box, 1)
         w = populations.residual[samples] * plane.normal_w
         details.update({f"{name}_coverage": coverage, f"{name}_below_fraction": below})
-        half_u, half_v = 0.5 * (box[1] - box[0]), 0.5 * (box[3] - box[2])
-        if footprint_truncated(
-            grid, frame, 0.5 * (box[0] + box[1]), 0.5 * (box[2] + box[3]), half_u, half_v, 0.0
-        ):
+        if domain_truncated(grid, frame, box, disc):
             failures.add(F.BOUNDARY_CONTACT)
         if below > params.max_floor_clipped_fraction:
             failures.add(F.Z_CLIPPED_BELOW)

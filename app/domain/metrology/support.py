@@ -3,12 +3,14 @@
 A *box* is an axis-aligned rectangle in DRF coordinates (mm); a :class:`Keepout` is a designed
 feature's footprint grown by a margin (a disc for holes and counterbores, a rotated rectangle
 for grooves). A domain is a box minus keep-outs, rasterised on the scan grid through the frame's
-affine map (eq. 16). The commanded frame (identity) gives the nominal host footprint used before
-any fit exists (scan gates, RANSAC support).
+affine map (eq. 16); on a circular face it is also clipped to the face's disc (``within``,
+:func:`host_disc`), since the corners of its bounding square are not part of it. The commanded
+frame (identity) gives the nominal host footprint used before any fit exists (scan gates, RANSAC
+support).
 
-The box is rasterised row by row: in one row the DRF coordinates are affine in u, so the box is
-an interval of columns found by ``searchsorted``; only keep-outs are evaluated per pixel, and
-only inside their own bounding window.
+The box is rasterised row by row: in one row the DRF coordinates are affine in u, so the box (and
+a disc) is an interval of columns found by ``searchsorted``; only keep-outs are evaluated per
+pixel, and only inside their own bounding window.
 """
 
 from __future__ import annotations
@@ -83,6 +85,14 @@ def host_box(region: RegionGeometry, inset_mm: float) -> Box:
     return (inset_mm, region.host_size_u_mm - inset_mm, inset_mm, region.host_size_v_mm - inset_mm)
 
 
+def host_disc(region: RegionGeometry, inset_mm: float) -> Keepout | None:
+    """A circular face's disc shrunk by ``inset_mm`` (DRF); None for a rectangular face."""
+    if not region.circular:
+        return None
+    cu, cv = region.center_mm
+    return Keepout(cu, cv, max(region.radius_mm - inset_mm, 0.0), 0.0)
+
+
 def _interval(a: np.ndarray, b: np.ndarray, lo: float, hi: float) -> tuple[np.ndarray, np.ndarray]:
     """Per row, the u interval with ``lo <= a u + b <= hi`` (``a`` scalar array, ``b`` (Nv,))."""
     if abs(float(a)) < 1e-15:
@@ -129,21 +139,54 @@ def carve(mask: np.ndarray, grid: Grid, frame: DatumFrame, keepouts: Sequence[Ke
         mask[rows, cols] &= ~keepout.contains(du, dv)
 
 
-def domain_mask(grid: Grid, frame: DatumFrame, box: Box, keepouts: Sequence[Keepout]) -> np.ndarray:
-    """``(Nv, Nu)`` bool: inside ``box`` and outside every keep-out (DRF)."""
+def disc_mask(grid: Grid, frame: DatumFrame, disc: Keepout) -> np.ndarray:
+    """``(Nv, Nu)`` bool: grid samples whose DRF coordinates lie in the round ``disc``.
+
+    In one row the DRF point is affine in u, ``(p u + q, s u + t)``, so the disc is the
+    interval of u between the roots of ``(p u + q)² + (s u + t)² = r²``.
+    """
+    u, v = grid.u_coords(), grid.v_coords()
+    m = frame.affine()
+    p, s = float(m[0, 0]), float(m[1, 0])
+    q = m[0, 1] * v + m[0, 2] - disc.center_u_mm
+    t = m[1, 1] * v + m[1, 2] - disc.center_v_mm
+    a = p * p + s * s
+    half = p * q + s * t
+    discriminant = half * half - a * (q * q + t * t - disc.half_u_mm * disc.half_u_mm)
+    root = np.sqrt(np.maximum(discriminant, 0.0))
+    lo = np.where(discriminant >= 0.0, (-half - root) / a, np.inf)
+    hi = np.where(discriminant >= 0.0, (-half + root) / a, -np.inf)
+    start = np.searchsorted(u, lo, side="left")
+    stop = np.searchsorted(u, hi, side="right")
+    columns = np.arange(len(u))
+    return (columns[None, :] >= start[:, None]) & (columns[None, :] < stop[:, None])
+
+
+def domain_mask(
+    grid: Grid,
+    frame: DatumFrame,
+    box: Box,
+    keepouts: Sequence[Keepout],
+    within: Keepout | None = None,
+) -> np.ndarray:
+    """``(Nv, Nu)`` bool: inside ``box`` (and ``within``) and outside every keep-out (DRF)."""
     mask = box_mask(grid, frame, box)
+    if within is not None:
+        mask &= disc_mask(grid, frame, within)
     carve(mask, grid, frame, keepouts)
     return mask
 
 
-def domain_area(box: Box, keepouts: Sequence[Keepout]) -> float:
-    """Area (mm²) of ``box`` minus the keep-outs, rasterised at 0.1 mm in the DRF."""
+def domain_area(box: Box, keepouts: Sequence[Keepout], within: Keepout | None = None) -> float:
+    """Area (mm²) of ``box`` (and ``within``) minus the keep-outs, rasterised at 0.1 mm (DRF)."""
     step = _AREA_RASTER_MM
     gu = np.arange(box[0] + 0.5 * step, box[1], step)
     gv = np.arange(box[2] + 0.5 * step, box[3], step)
     if len(gu) == 0 or len(gv) == 0:
         return 0.0
     keep = np.ones((len(gv), len(gu)), dtype=bool)
+    if within is not None:
+        keep &= within.contains(gu[None, :], gv[:, None])
     for k in keepouts:
         cols = slice(*np.searchsorted(gu, [k.center_u_mm - k.reach_mm, k.center_u_mm + k.reach_mm]))
         rows = slice(*np.searchsorted(gv, [k.center_v_mm - k.reach_mm, k.center_v_mm + k.reach_mm]))
@@ -154,14 +197,16 @@ def domain_area(box: Box, keepouts: Sequence[Keepout]) -> float:
 def host_footprint(grid: Grid, region: RegionGeometry, margin_mm: float) -> np.ndarray:
     """``(Nv, Nu)`` bool: where the host is expected whatever the placement error.
 
-    The nominal host region shrunk by ``margin_mm`` minus every designed feature grown by it, in
-    the commanded scan frame (no fitted geometry is needed, so it also works when fits fail).
+    The nominal host region (a circular face: its disc) shrunk by ``margin_mm`` minus every
+    designed feature grown by it, in the commanded scan frame (no fitted geometry is needed, so
+    it also works when fits fail).
     """
     return domain_mask(
         grid,
         nominal_frame(PlaneChart()),
         host_box(region, margin_mm),
         designed_keepouts(region, margin_mm),
+        host_disc(region, margin_mm),
     )
 
 

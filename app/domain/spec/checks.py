@@ -23,6 +23,7 @@ _NEEDS: dict[str, tuple[str, ...]] = {
 }
 _LOCATED = frozenset({"true_position", "coaxiality"})
 _EDGE_FRAME = [("plane", None), ("edge", "v_min"), ("edge", "u_min")]
+_AXIS_FRAME = [("plane", None), ("axis", None), ("feature", None)]
 
 
 def half_extents(f: Feature) -> tuple[float, float]:
@@ -34,6 +35,19 @@ def half_extents(f: Feature) -> tuple[float, float]:
                 hl * abs(math.sin(a)) + hw * abs(math.cos(a)))
     r = (f.outer_diameter_mm if f.type == "counterbore" else f.diameter_mm) or 0.0
     return r / 2, r / 2
+
+
+def reach_from(f: Feature, u_mm: float, v_mm: float) -> float:
+    """Largest distance (mm) from the point ``(u, v)`` to a hole, counterbore or groove outline."""
+    assert f.center_u_mm is not None and f.center_v_mm is not None
+    du, dv = f.center_u_mm - u_mm, f.center_v_mm - v_mm
+    if f.type != "groove":
+        return math.hypot(du, dv) + half_extents(f)[0]
+    a = math.radians(f.angle_deg)
+    hl, hw = (f.length_mm or 0.0) / 2, (f.width_mm or 0.0) / 2
+    return max(math.hypot(du + sl * hl * math.cos(a) - sw * hw * math.sin(a),
+                          dv + sl * hl * math.sin(a) + sw * hw * math.cos(a))
+               for sl in (-1.0, 1.0) for sw in (-1.0, 1.0))
 
 
 def check_feature(spec: Specification, i: int, errors: list[SpecError]) -> None:
@@ -66,8 +80,14 @@ def check_feature(spec: Specification, i: int, errors: list[SpecError]) -> None:
         return
     hu, hv = half_extents(f)
     assert f.center_u_mm is not None and f.center_v_mm is not None
-    if not (hu <= f.center_u_mm <= reg.size_u_mm - hu
-            and hv <= f.center_v_mm <= reg.size_v_mm - hv):
+    if reg.shape == "circle":
+        # A groove's corners reach further from the axis than its bounding box's half extents.
+        radius = 0.5 * min(reg.size_u_mm, reg.size_v_mm)
+        if reach_from(f, 0.5 * reg.size_u_mm, 0.5 * reg.size_v_mm) > radius:
+            errors.append(SpecError(p, f"feature '{f.id}' does not fit inside circular region "
+                                    f"'{reg.id}'", f.id))
+    elif not (hu <= f.center_u_mm <= reg.size_u_mm - hu
+              and hv <= f.center_v_mm <= reg.size_v_mm - hv):
         errors.append(SpecError(p, f"feature '{f.id}' does not fit inside region '{reg.id}'",
                                 f.id))
 
@@ -157,6 +177,10 @@ def check_requirement(spec: Specification, i: int, errors: list[SpecError]) -> N
                 "single-sided acquisition needs the frame on the scanned region", d))
     if r.characteristic in _LOCATED:
         kinds = [(datums[d].primitive, datums[d].edge) for d in r.datums if d in datums]
-        if kinds != _EDGE_FRAME:
-            errors.append(SpecError(f"{p}.datums", f"{r.characteristic} needs a frame "
-                                    "plane | edge v_min | edge u_min", r.id))
+        circle = any(g.id == r.region and g.shape == "circle" for g in spec.regions)
+        frame, text = ((_AXIS_FRAME, "plane | axis | feature") if circle
+                       else (_EDGE_FRAME, "plane | edge v_min | edge u_min"))
+        if kinds != frame:
+            errors.append(SpecError(f"{p}.datums", f"{r.characteristic} on a "
+                                    f"{'circular' if circle else 'rectangular'} region needs a "
+                                    f"frame {text}", r.id))

@@ -41,10 +41,16 @@ class Signature(_Frozen):
 
 
 class Region(_Frozen):
-    """A surface region f in F, with its extent in the region frame (u, v) in mm."""
+    """A surface region f in F, with its extent in the region frame (u, v) in mm.
+
+    A rectangle spans ``[0, size_u] x [0, size_v]``; a circle (a cylinder's end face) is the
+    disc inscribed in that square (``size_u == size_v`` = its diameter), centred at
+    ``(size_u / 2, size_v / 2)``.
+    """
 
     id: Identifier
     description: str = Field(min_length=1, max_length=500)
+    shape: Literal["rectangle", "circle"] = "rectangle"
     size_u_mm: PositiveMm
     size_v_mm: PositiveMm
     height_mm: PositiveMm
@@ -82,12 +88,19 @@ class Feature(_Frozen):
 
 
 class Datum(_Frozen):
-    """A datum in D: the primary plane of a region or one of its two reference edges."""
+    """A datum in D on a region: its primary plane and what fixes the in-plane frame.
+
+    A rectangular region is framed plane | edge v_min | edge u_min (3-2-1). A circular region
+    is framed plane | axis | feature: the axis of its circular boundary fixes the origin (the
+    region-frame point at its centre), and a designed feature's axis (`feature`) fixes the
+    clocking, the direction from the centre to that feature's nominal location.
+    """
 
     id: Identifier
-    primitive: Literal["plane", "edge"]
+    primitive: Literal["plane", "edge", "axis", "feature"]
     region: Identifier
     edge: Literal["v_min", "u_min"] | None = None
+    feature: Identifier | None = None
 
 
 Characteristic = Literal[

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import math
 from collections.abc import Mapping
 from typing import Any
 
@@ -184,6 +185,10 @@ def check_references(spec: Specification) -> list[SpecError]:
                 )
     errors += _concept_cycles(spec)
     regions = {g.id: g for g in spec.regions}
+    for i, g in enumerate(spec.regions):
+        if g.shape == "circle" and g.size_u_mm != g.size_v_mm:
+            errors.append(SpecError(f"regions[{i}].size_v_mm", "a circular region's size_u_mm "
+                                    "and size_v_mm are both its diameter", g.id))
     for i in range(len(spec.features)):
         check_feature(spec, i, errors)
     for i, d in enumerate(spec.datums):
@@ -195,6 +200,39 @@ def check_references(spec: Specification) -> list[SpecError]:
             errors.append(
                 SpecError(f"datums[{i}].edge", "an edge datum (only) names its edge", d.id)
             )
+        if (d.primitive == "feature") != (d.feature is not None):
+            errors.append(SpecError(f"datums[{i}].feature",
+                                    "a feature datum (only) names its feature", d.id))
+        host = regions.get(d.region)
+        if host is not None:
+            circle = host.shape == "circle"
+            if circle and d.primitive == "edge":
+                errors.append(SpecError(f"datums[{i}].primitive", f"circular region "
+                                        f"'{host.id}' has no straight edges; use axis", d.id))
+            if not circle and d.primitive in ("axis", "feature"):
+                errors.append(SpecError(f"datums[{i}].primitive", f"{d.primitive} datums frame "
+                                        f"circular regions; '{host.id}' is a rectangle", d.id))
+        if d.feature is not None:
+            feat = next((f for f in spec.features if f.id == d.feature), None)
+            if feat is None or feat.region != d.region or feat.type not in ("hole",
+                                                                             "counterbore"):
+                errors.append(SpecError(f"datums[{i}].feature", f"'{d.feature}' is not a hole "
+                                        f"or counterbore on region '{d.region}'", d.feature))
+            elif feat.center_u_mm is not None and host is not None and math.hypot(
+                    feat.center_u_mm - host.size_u_mm / 2,
+                    (feat.center_v_mm or 0.0) - host.size_v_mm / 2) < 1.0:
+                errors.append(SpecError(f"datums[{i}].feature", f"clocking feature "
+                                        f"'{d.feature}' sits on the axis and fixes no angle",
+                                        d.feature))
+    clocking: dict[str, str] = {}
+    for i, d in enumerate(spec.datums):
+        if d.primitive != "feature" or d.feature is None:
+            continue
+        # The metrology builds one frame per region: one feature can fix its clocking.
+        first = clocking.setdefault(d.region, d.feature)
+        if first != d.feature:
+            errors.append(SpecError(f"datums[{i}].feature", f"region '{d.region}' is already "
+                                    f"clocked by feature '{first}'", d.id))
     for i in range(len(spec.requirements)):
         check_requirement(spec, i, errors)
     _check_presentation(spec, errors)

@@ -1,0 +1,158 @@
+# Stepped block L2A: the L1 inspection roles on a block of changed global morphology. The block is
+# 50 x 36 x 36 mm (L1: 50 x 40 x 30): narrower and taller, and its top face (face_A, 50 x 36)
+# steps down a taller 8 mm riser (L1: 5 mm) beyond u = 34 mm (L1: 36), so the lower tread is
+# 16 mm wide. The fastening counterbores and the locating holes moved with the narrower high
+# tread (hole spacing 15 mm, L1: 16). face_B (front) keeps its two guide grooves, face_C (-x end)
+# is still the sealing face but now carries a non-inspected drain hole. Changed, non-inspected
+# features make the faces look alike: the back face_D carries ONE groove (face_B two), the low
+# end face_E two marker holes (face_C one), and the bottom face_F two counterbores and two holes
+# (face_A's openings without the step; a VLM that reads counterbores as holes sees four holes).
+# Region frames: (u, v) in mm from the face's datum corner, w outward; face_A's u runs along x
+# from the face_C end, so the datum edges B (v_min) and C (u_min) lie on the higher host.
+schema: frame-spec/1
+id: stepped-l2a
+title: Stepped block L2A, narrower and taller with an 8 mm riser and look-alike side faces
+family: stepped_block
+units: mm
+
+concepts:
+  - {id: cbore_1, kind: feature, name: counterbore 1, aliases: [CB1, first counterbore], requirements: [CB1-OD, CB1-ID, CB1-SEAT, CB1-DEPTH, CB1-COAX, CB1-POS]}
+  - {id: cbore_2, kind: feature, name: counterbore 2, aliases: [CB2, second counterbore], requirements: [CB2-OD, CB2-ID, CB2-SEAT, CB2-POS]}
+  - {id: hole_1, kind: feature, name: locating hole 1, aliases: [H1], requirements: [H1-DIA, H1-DEPTH, H1-POS]}
+  - {id: hole_2, kind: feature, name: locating hole 2, aliases: [H2], requirements: [H2-DIA, H2-POS]}
+  - {id: step, kind: feature, name: step, aliases: [step height, riser, shoulder, S1], requirements: [S1-HEIGHT]}
+  - {id: groove_1, kind: feature, name: guide groove 1, aliases: [G1], requirements: [G1-LEN, G1-WID, G1-DEPTH, G1-PAR]}
+  - {id: groove_2, kind: feature, name: guide groove 2, aliases: [G2], requirements: [G2-LEN, G2-WID, G2-DEPTH]}
+  - {id: pin_spacing, kind: group, name: pin spacing, aliases: [locating hole spacing, hole spacing], requirements: [H-SPACING]}
+  - {id: seat_consistency, kind: group, name: seat consistency, aliases: [seat depth consistency, consistent seats], requirements: [CB-CONS]}
+  - {id: fastening, kind: group, name: fastening interface, aliases: [screw seats, counterbore pair, fastening], includes: [cbore_1, cbore_2, seat_consistency]}
+  - {id: locating_pattern, kind: group, name: locating pattern, aliases: [locating pair, pin pattern], includes: [hole_1, hole_2, pin_spacing]}
+  - {id: guideway, kind: group, name: guideway, aliases: [guide interface, groove pair, slide interface], includes: [groove_1, groove_2], requirements: [G-CONS]}
+  - {id: guide_face, kind: region, name: guide face, aliases: [face B, guide surface, bearing surface], requirements: [B-FLAT]}
+  - {id: seal_face, kind: region, name: sealing face, aliases: [face C, sealing surface, seal face], requirements: [C-FLAT, C-DENT]}
+  - {id: assembly_ready, kind: function, name: ready for assembly, aliases: [assembly readiness, ready to assemble, fit for assembly], includes: [fastening, locating_pattern, step, guideway]}
+  - {id: seal_ready, kind: function, name: will it seal, aliases: [seal tight, leak tight, sealing function], includes: [seal_face, fastening]}
+  - {id: full_conformance, kind: function, name: full conformance, aliases: [full inspection, all requirements, complete inspection], includes: [assembly_ready, seal_ready, guide_face]}
+
+regions:
+  - {id: face_A, description: stepped top face with two counterbores and two holes on the high tread, size_u_mm: 50, size_v_mm: 36, height_mm: 36, signature: {features: {step: 1, counterbore: 2, hole: 2}, layout: stepped}}
+  - {id: face_B, description: long side face with two parallel guide grooves, size_u_mm: 50, size_v_mm: 36, height_mm: 36, signature: {features: {groove: 2}, layout: parallel_pair}}
+  - {id: face_C, description: end face (sealing face) with one small drain hole in a corner, size_u_mm: 36, size_v_mm: 36, height_mm: 50, signature: {features: {hole: 1}, layout: corner_marker}}
+  - {id: face_D, description: long side face with one shallow groove along it, size_u_mm: 50, size_v_mm: 36, height_mm: 36, signature: {features: {groove: 1}, layout: single_groove}}
+  - {id: face_E, description: low end face under the lower tread with two marker holes, size_u_mm: 36, size_v_mm: 28, height_mm: 50, signature: {features: {hole: 2}, layout: marker_pair}}
+  - {id: face_F, description: bottom face with two counterbores and two holes, size_u_mm: 50, size_v_mm: 36, height_mm: 36, signature: {features: {counterbore: 2, hole: 2}, layout: rectangle_pattern}}
+
+features:
+  - {id: S1, type: step, region: face_A, axis: u, boundary_mm: 34, height_mm: 8}
+  - {id: CB1, type: counterbore, region: face_A, center_u_mm: 9, center_v_mm: 10, outer_diameter_mm: 10, seat_depth_mm: 3, diameter_mm: 6, depth_mm: 9}
+  - {id: CB2, type: counterbore, region: face_A, center_u_mm: 24, center_v_mm: 10, outer_diameter_mm: 10, seat_depth_mm: 3, diameter_mm: 6}
+  - {id: H1, type: hole, region: face_A, center_u_mm: 9, center_v_mm: 27, diameter_mm: 6, depth_mm: 6}
+  - {id: H2, type: hole, region: face_A, center_u_mm: 24, center_v_mm: 27, diameter_mm: 6, depth_mm: 6}
+  - {id: G1, type: groove, region: face_B, center_u_mm: 20, center_v_mm: 10, length_mm: 24, width_mm: 4, depth_mm: 2, angle_deg: 0}
+  - {id: G2, type: groove, region: face_B, center_u_mm: 20, center_v_mm: 22, length_mm: 24, width_mm: 4, depth_mm: 2, angle_deg: 0}
+  - {id: M1, type: hole, region: face_C, center_u_mm: 30, center_v_mm: 30, diameter_mm: 3, depth_mm: 2}
+  - {id: G3, type: groove, region: face_D, center_u_mm: 20, center_v_mm: 16, length_mm: 24, width_mm: 4, depth_mm: 1.5, angle_deg: 0}
+  - {id: M2, type: hole, region: face_E, center_u_mm: 12, center_v_mm: 12, diameter_mm: 3, depth_mm: 2}
+  - {id: M3, type: hole, region: face_E, center_u_mm: 24, center_v_mm: 12, diameter_mm: 3, depth_mm: 2}
+  - {id: F1, type: counterbore, region: face_F, center_u_mm: 10, center_v_mm: 10, outer_diameter_mm: 10, seat_depth_mm: 3, diameter_mm: 6}
+  - {id: F2, type: counterbore, region: face_F, center_u_mm: 40, center_v_mm: 10, outer_diameter_mm: 10, seat_depth_mm: 3, diameter_mm: 6}
+  - {id: F3, type: hole, region: face_F, center_u_mm: 10, center_v_mm: 26, diameter_mm: 5, depth_mm: 8}
+  - {id: F4, type: hole, region: face_F, center_u_mm: 40, center_v_mm: 26, diameter_mm: 5, depth_mm: 8}
+
+datums:
+  - {id: A, primitive: plane, region: face_A}
+  - {id: B, primitive: edge, region: face_A, edge: v_min}
+  - {id: C, primitive: edge, region: face_A, edge: u_min}
+  - {id: D, primitive: plane, region: face_B}
+  - {id: E, primitive: plane, region: face_C}
+
+requirements:
+  - {id: CB1-OD, characteristic: outer_diameter, region: face_A, feature: CB1, nominal_mm: 10.0, tolerance_mm: 0.05, datums: [A]}
+  - {id: CB1-ID, characteristic: inner_diameter, region: face_A, feature: CB1, nominal_mm: 6.0, tolerance_mm: 0.05, datums: [A]}
+  - {id: CB1-SEAT, characteristic: seat_depth, region: face_A, feature: CB1, nominal_mm: 3.0, tolerance_mm: 0.05, datums: [A]}
+  - {id: CB1-DEPTH, characteristic: inner_depth, region: face_A, feature: CB1, nominal_mm: 9.0, tolerance_mm: 0.1, datums: [A]}
+  - {id: CB1-COAX, characteristic: coaxiality, region: face_A, feature: CB1, upper_limit_mm: 0.1, datums: [A, B, C]}
+  - {id: CB1-POS, characteristic: true_position, region: face_A, feature: CB1, upper_limit_mm: 0.15, datums: [A, B, C]}
+  - {id: CB2-OD, characteristic: outer_diameter, region: face_A, feature: CB2, nominal_mm: 10.0, tolerance_mm: 0.05, datums: [A]}
+  - {id: CB2-ID, characteristic: inner_diameter, region: face_A, feature: CB2, nominal_mm: 6.0, tolerance_mm: 0.05, datums: [A]}
+  - {id: CB2-SEAT, characteristic: seat_depth, region: face_A, feature: CB2, nominal_mm: 3.0, tolerance_mm: 0.05, datums: [A]}
+  - {id: CB2-POS, characteristic: true_position, region: face_A, feature: CB2, upper_limit_mm: 0.15, datums: [A, B, C]}
+  - {id: CB-CONS, characteristic: consistency, relates: [CB1-SEAT, CB2-SEAT], upper_limit_mm: 0.05}
+  - {id: H1-DIA, characteristic: diameter, region: face_A, feature: H1, nominal_mm: 6.0, tolerance_mm: 0.05, datums: [A]}
+  - {id: H1-DEPTH, characteristic: depth, region: face_A, feature: H1, nominal_mm: 6.0, tolerance_mm: 0.05, datums: [A]}
+  - {id: H1-POS, characteristic: true_position, region: face_A, feature: H1, upper_limit_mm: 0.1, datums: [A, B, C]}
+  - {id: H2-DIA, characteristic: diameter, region: face_A, feature: H2, nominal_mm: 6.0, tolerance_mm: 0.05, datums: [A]}
+  - {id: H2-POS, characteristic: true_position, region: face_A, feature: H2, upper_limit_mm: 0.1, datums: [A, B, C]}
+  - {id: H-SPACING, characteristic: spacing, relates: [H1-POS, H2-POS], nominal_mm: 15.0, tolerance_mm: 0.1}
+  - {id: S1-HEIGHT, characteristic: step_height, region: face_A, feature: S1, nominal_mm: 8.0, tolerance_mm: 0.05, datums: [A]}
+  - {id: G1-LEN, characteristic: groove_length, region: face_B, feature: G1, nominal_mm: 24.0, tolerance_mm: 0.08, datums: [D]}
+  - {id: G1-WID, characteristic: groove_width, region: face_B, feature: G1, nominal_mm: 4.0, tolerance_mm: 0.08, datums: [D]}
+  - {id: G1-DEPTH, characteristic: groove_depth, region: face_B, feature: G1, nominal_mm: 2.0, tolerance_mm: 0.05, datums: [D]}
+  - {id: G1-PAR, characteristic: parallelism, region: face_B, feature: G1, upper_limit_mm: 0.05, datums: [D]}
+  - {id: G2-LEN, characteristic: groove_length, region: face_B, feature: G2, nominal_mm: 24.0, tolerance_mm: 0.08, datums: [D]}
+  - {id: G2-WID, characteristic: groove_width, region: face_B, feature: G2, nominal_mm: 4.0, tolerance_mm: 0.08, datums: [D]}
+  - {id: G2-DEPTH, characteristic: groove_depth, region: face_B, feature: G2, nominal_mm: 2.0, tolerance_mm: 0.05, datums: [D]}
+  - {id: G-CONS, characteristic: consistency, relates: [G1-WID, G2-WID], upper_limit_mm: 0.05}
+  - {id: B-FLAT, characteristic: flatness, region: face_B, upper_limit_mm: 0.04, datums: [D]}
+  - {id: C-FLAT, characteristic: flatness, region: face_C, upper_limit_mm: 0.04, datums: [E]}
+  - {id: C-DENT, characteristic: defect_depth, region: face_C, upper_limit_mm: 0.15, datums: [E]}
+
+verdict_rule: {type: all_conform}
+
+presentation:
+  slots: [up, down, north, south, east, west]
+  scan_slots: [up]
+  looks:
+    - {id: look_top, target_slots: [up], weight: 1.0}
+    - {id: look_left, target_slots: [west], weight: 0.8}
+    - {id: look_front, target_slots: [south], weight: 0.8}
+    - {id: look_right, target_slots: [east], weight: 0.8}
+  skills:
+    - {id: flip_backward, prompt: tip the block backward so its front face comes up, moves: {up: north, north: down, down: south, south: up, east: east, west: west}}
+    - {id: flip_right, prompt: tip the block to the right so its left face comes up, moves: {up: east, east: down, down: west, west: up, north: north, south: south}}
+    - {id: flip_forward, prompt: tip the block forward so its back face comes up, moves: {up: south, south: down, down: north, north: up, east: east, west: west}}
+    - {id: flip_left, prompt: tip the block to the left so its right face comes up, moves: {up: west, west: down, down: east, east: up, north: north, south: south}}
+  # The 20 of the 24 orientations in which the stepped face_A is not down (not support-stable).
+  # flip_backward / flip_right alone would split them into disconnected classes (a tip that
+  # would put face_A down leaves X_c), so their inverses flip_forward / flip_left are declared too.
+  configurations:
+    - id: A-up.E-left
+      assignment: {up: face_A, down: face_F, north: face_D, south: face_B, east: face_C, west: face_E}
+    - id: B-up.E-left
+      assignment: {up: face_B, down: face_D, north: face_A, south: face_F, east: face_C, west: face_E}
+    - id: E-up.F-left
+      assignment: {up: face_E, down: face_C, north: face_D, south: face_B, east: face_A, west: face_F}
+    - id: E-up.D-left
+      assignment: {up: face_E, down: face_C, north: face_A, south: face_F, east: face_B, west: face_D}
+    - id: B-up.F-left
+      assignment: {up: face_B, down: face_D, north: face_E, south: face_C, east: face_A, west: face_F}
+    - id: D-up.E-left
+      assignment: {up: face_D, down: face_B, north: face_F, south: face_A, east: face_C, west: face_E}
+    - id: E-up.A-left
+      assignment: {up: face_E, down: face_C, north: face_B, south: face_D, east: face_F, west: face_A}
+    - id: D-up.C-left
+      assignment: {up: face_D, down: face_B, north: face_A, south: face_F, east: face_E, west: face_C}
+    - id: C-up.F-left
+      assignment: {up: face_C, down: face_E, north: face_B, south: face_D, east: face_A, west: face_F}
+    - id: B-up.C-left
+      assignment: {up: face_B, down: face_D, north: face_F, south: face_A, east: face_E, west: face_C}
+    - id: C-up.A-left
+      assignment: {up: face_C, down: face_E, north: face_D, south: face_B, east: face_F, west: face_A}
+    - id: E-up.B-left
+      assignment: {up: face_E, down: face_C, north: face_F, south: face_A, east: face_D, west: face_B}
+    - id: D-up.A-left
+      assignment: {up: face_D, down: face_B, north: face_E, south: face_C, east: face_F, west: face_A}
+    - id: A-up.C-left
+      assignment: {up: face_A, down: face_F, north: face_B, south: face_D, east: face_E, west: face_C}
+    - id: C-up.D-left
+      assignment: {up: face_C, down: face_E, north: face_F, south: face_A, east: face_B, west: face_D}
+    - id: C-up.B-left
+      assignment: {up: face_C, down: face_E, north: face_A, south: face_F, east: face_D, west: face_B}
+    - id: D-up.F-left
+      assignment: {up: face_D, down: face_B, north: face_C, south: face_E, east: face_A, west: face_F}
+    - id: B-up.A-left
+      assignment: {up: face_B, down: face_D, north: face_C, south: face_E, east: face_F, west: face_A}
+    - id: A-up.B-left
+      assignment: {up: face_A, down: face_F, north: face_E, south: face_C, east: face_D, west: face_B}
+    - id: A-up.D-left
+      assignment: {up: face_A, down: face_F, north: face_C, south: face_E, east: face_B, west: face_D}

@@ -1,0 +1,24 @@
+# Benchmark world entry of the stepped block L2A: the L1 inspection roles (fastening
+# counterbores, locating holes and step on the stepped top face, guide grooves, sealing face) on a
+# narrower, taller 50 x 36 x 36 mm block with an 8 mm riser, whose non-inspected side and bottom
+# faces now look alike (one groove vs two, one hole vs two, counterbores and holes on the bottom).
+# Two tasks per family T1-T5; T5a and T5b span two faces (the episode reorients between scans).
+schema: frame-world/1
+object: stepped-l2a
+family: stepped_block
+level: L2A
+description: narrower, taller block with an 8 mm riser; back, end and bottom faces look like the inspected ones (feature counts off by one, counterbores and holes on the bottom)
+specification: stepped-l2a
+specimen: stepped-l2a.specimen
+configurations: [E-up.B-left, B-up.C-left, A-up.D-left, C-up.B-left, D-up.A-left]
+tasks:
+  - {id: T1a, family: T1, instruction: "Measure counterbore 1 on the high tread.", concepts: [cbore_1], scope: [CB1-OD, CB1-ID, CB1-SEAT, CB1-DEPTH, CB1-COAX, CB1-POS], fail: CB1-ID}
+  - {id: T1b, family: T1, instruction: "Check the step height of the top face.", concepts: [step], scope: [S1-HEIGHT], fail: S1-HEIGHT}
+  - {id: T2a, family: T2, instruction: "Look for dents on the sealing face and check how flat it is.", concepts: [seal_face], scope: [C-FLAT, C-DENT], fail: C-DENT}
+  - {id: T2b, family: T2, instruction: "Check the flatness of the guide face.", concepts: [guide_face], scope: [B-FLAT], fail: B-FLAT}
+  - {id: T3a, family: T3, instruction: "Verify the pin spacing between the two locating holes.", concepts: [pin_spacing], scope: [H1-POS, H2-POS, H-SPACING], fail: H-SPACING}
+  - {id: T3b, family: T3, instruction: "Verify the seat consistency of the two counterbores.", concepts: [seat_consistency], scope: [CB1-SEAT, CB2-SEAT, CB-CONS], fail: CB-CONS}
+  - {id: T4a, family: T4, instruction: "Inspect the fastening interface.", concepts: [fastening], scope: [CB1-OD, CB1-ID, CB1-SEAT, CB1-DEPTH, CB1-COAX, CB1-POS, CB2-OD, CB2-ID, CB2-SEAT, CB2-POS, CB-CONS], fail: CB2-SEAT}
+  - {id: T4b, family: T4, instruction: "Inspect the guideway of the slide.", concepts: [guideway], scope: [G1-LEN, G1-WID, G1-DEPTH, G1-PAR, G2-LEN, G2-WID, G2-DEPTH, G-CONS], fail: G1-LEN}
+  - {id: T5a, family: T5, instruction: "Is this part ready for assembly?", concepts: [assembly_ready], scope: [CB1-OD, CB1-ID, CB1-SEAT, CB1-DEPTH, CB1-COAX, CB1-POS, CB2-OD, CB2-ID, CB2-SEAT, CB2-POS, CB-CONS, H1-DIA, H1-DEPTH, H1-POS, H2-DIA, H2-POS, H-SPACING, S1-HEIGHT, G1-LEN, G1-WID, G1-DEPTH, G1-PAR, G2-LEN, G2-WID, G2-DEPTH, G-CONS], fail: G1-DEPTH}
+  - {id: T5b, family: T5, instruction: "Will it seal when the cover is screwed on?", concepts: [seal_ready], scope: [CB1-OD, CB1-ID, CB1-SEAT, CB1-DEPTH, CB1-COAX, CB1-POS, CB2-OD, CB2-ID, CB2-SEAT, CB2-POS, CB-CONS, C-FLAT, C-DENT], fail: C-FLAT}
