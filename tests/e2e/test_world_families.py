@@ -9,15 +9,24 @@ on exactly the moved requirement; all eight episodes run concurrently on one ser
 
 from __future__ import annotations
 
+from collections.abc import Iterator
+from pathlib import Path
+
 import httpx
 import pytest
 
 from app.sim.world import SimWorld, new_part
 from app.world import Task, Workpiece, load_world, scope_levels
 from bench.world.run import start_configuration
-from tests.e2e.conftest import RunningService
+from tests.e2e.conftest import RunningService, _start
 
 pytestmark = pytest.mark.slow
+
+
+@pytest.fixture
+def pg_service(tmp_path: Path, pg_database_url: str) -> Iterator[RunningService]:
+    """The service on the production ledger (both back-ends are covered by the verdict tests)."""
+    yield from _start(tmp_path, pg_database_url, 0.0)
 
 
 def two_face_task(w: Workpiece) -> Task:
@@ -31,7 +40,8 @@ def upload(http: httpx.Client, document: dict) -> str:
     return str(r.json()["revision"])
 
 
-def test_every_family_inspects_two_faces_with_reorientation(service: RunningService) -> None:
+def test_every_family_inspects_two_faces_with_reorientation(pg_service: RunningService) -> None:
+    service = pg_service
     pieces = [w for w in load_world() if w.entry.level == "L1"]
     assert sorted(w.entry.family for w in pieces) == ["bracket", "cube", "cylinder",
                                                       "stepped_block"]
