@@ -117,3 +117,22 @@ def test_anchor_accepts_a_strong_neighbour_in_a_two_slot_view() -> None:
     d = gate(ix, {"look_oblique": other, "look_top": sharp("face_A"),
                   "look_left": sharp("face_C")})
     assert not d.anchor_ok and not d.released
+
+
+def test_declared_equivalence_is_not_separated_and_not_a_runner_up() -> None:
+    # A spec that only inspects the up face may declare the four yaws of each up face
+    # inspection-equivalent: one top LOOK then suffices, and the gate's margin is taken
+    # against the best configuration of another class.
+    doc = spec_document()
+    configs = doc["presentation"]["configurations"]
+    by_up: dict[str, list[str]] = {}
+    for c in configs:
+        by_up.setdefault(c["assignment"]["up"], []).append(c["id"])
+    doc["presentation"] = {**doc["presentation"], "equivalent": [ids for ids in by_up.values()]}
+    ix = SpecIndex(parse_specification(doc))
+    assert compile_look_set(ix) == ("look_top",)
+    assert indistinguishable(ix, ("look_top",)) is None
+    assert indistinguishable(cube_index(), ("look_top",)) is not None   # without the declaration
+    d = gate(ix, {"look_top": sharp("face_A")})
+    assert d.released and d.configuration in by_up["face_A"]
+    assert d.runner_up not in by_up["face_A"] and d.margin > 0.5
