@@ -78,8 +78,9 @@ def plot(hits: dict[tuple[str, str, str], list[bool]], path: Path) -> None:
         ax.set_title(f"({letter}) {level} level")
         ax.set_ylim(0, 105)
     axes[0].set_ylabel("correct grounding (%)")
-    axes[0].legend(loc="lower left", fontsize=8)
-    fig.tight_layout()
+    handles, labels = axes[0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncol=2, fontsize=9, frameon=False)
+    fig.tight_layout(rect=(0, 0.08, 1, 1))
     path.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=130)
 
