@@ -131,7 +131,7 @@ class Workpiece:
         """The task's (reference-PASS, reference-FAIL) specification documents."""
         task = self.entry.task(task_id)
         fail = fail_specification(self.spec_document, self.reference, task)
-        return dict(copy.deepcopy(dict(self.spec_document))), fail
+        return copy.deepcopy(dict(self.spec_document)), fail
 
     def reference_verdict(self, document: Mapping[str, Any], scope: tuple[str, ...]) -> bool:
         """Whether the as-built values conform on `scope` under a specification document."""

@@ -33,7 +33,6 @@ import time
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
 
 import numpy as np
 
@@ -89,22 +88,21 @@ def direct_judgment(index: SpecIndex, observed: Mapping[str, Mapping[str, float]
     return None
 
 
-def observe(cell: SimCell, index: SpecIndex, looks: tuple[str, ...],
-            serial: str) -> tuple[dict[str, dict[str, float]], dict[str, dict[str, float]]]:
-    """Run the LOOK set once; the VLM's per-view scores, and its scores in one joint prompt."""
-    regions: list[dict[str, Any]] = [
-        {"id": r.id, "description": r.description,
-         "signature": r.signature.model_dump(mode="json")} for r in index.spec.regions]
+def observe(cell: SimCell, index: SpecIndex, looks: tuple[str, ...], serial: str,
+            joint: bool = True) -> tuple[dict[str, dict[str, float]], dict[str, dict[str, float]]]:
+    """Run the LOOK set once; the VLM's per-view scores and (`joint`) its joint-prompt scores."""
+    regions = index.region_descriptions()
     per_view: dict[str, dict[str, float]] = {}
-    joint: dict[str, dict[str, float]] = {}
+    together: dict[str, dict[str, float]] = {}
     for v in looks:
         obs = cell.look(serial, v, list(index.looks[v].target_slots), 1, f"{serial}-look-{v}")
         scores = cell.match(serial, obs.image, regions, f"{serial}-match-{v}")
         per_view[v] = {k: float(s) for k, s in scores.items()}
-        together = cell.match(serial, obs.image, regions, f"{serial}-joint-{v}",
-                              views_in_prompt=len(looks))
-        joint[v] = {k: float(s) for k, s in together.items()}
-    return per_view, joint
+        if joint:
+            scores = cell.match(serial, obs.image, regions, f"{serial}-joint-{v}",
+                                views_in_prompt=len(looks))
+            together[v] = {k: float(s) for k, s in scores.items()}
+    return per_view, together
 
 
 def run(world: list[Workpiece], faults: SimFaults, seed: int, workdir: Path) -> list[Trial]:

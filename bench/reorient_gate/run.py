@@ -29,7 +29,6 @@ import time
 from collections import Counter
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
 
 import numpy as np
 
@@ -39,6 +38,7 @@ from app.domain.spec import SpecIndex
 from app.sim.cell import SimCell
 from app.sim.world import SimFaults, SimWorld, new_part
 from app.world import TASK_FAMILIES, Workpiece, load_world
+from bench.correspondence.run import observe
 from bench.stats import rate
 
 OUTCOMES = ("success", "wrong_flip", "noop", "drop")
@@ -83,16 +83,7 @@ def run_trial(cell: SimCell, index: SpecIndex, looks: tuple[str, ...], serial: s
     truth = cell.world.get(serial)
     outcome = truth.applied[f"{serial}-reorient"]
     correct = truth.location == "stage" and target in index.scannable(truth.configuration)
-    regions: list[dict[str, Any]] = [
-        {"id": r.id, "description": r.description,
-         "signature": r.signature.model_dump(mode="json")}
-        for r in index.spec.regions
-    ]
-    observed: dict[str, dict[str, float]] = {}
-    for v in looks:
-        obs = cell.look(serial, v, list(index.looks[v].target_slots), 1, f"{serial}-look-{v}")
-        scores = cell.match(serial, obs.image, regions, f"{serial}-match-{v}")
-        observed[v] = {k: float(s) for k, s in scores.items()}
+    observed, _ = observe(cell, index, looks, serial, joint=False)
     decision = gate(index, observed)
     candidate = index.apply_skill(start, skill)
     verified = (decision.configuration is not None and candidate is not None
@@ -112,8 +103,8 @@ def outcomes(args: argparse.Namespace, n: int, rng: np.random.Generator) -> list
     return [forced[i] for i in rng.permutation(n)]
 
 
-def sample(args: argparse.Namespace, workdir: Path) -> tuple[list[Trial], int]:
-    """One trial per L2 object and task family; returns the trials and 0 discards."""
+def sample(args: argparse.Namespace, workdir: Path) -> list[Trial]:
+    """One trial per L2 object and task family."""
     pieces: list[Workpiece] = [w for w in load_world() if w.entry.tier == "L2"]
     units = [(w, next(t for t in w.entry.tasks if t.family == fam))
              for w in pieces for fam in TASK_FAMILIES]
@@ -136,7 +127,7 @@ def sample(args: argparse.Namespace, workdir: Path) -> tuple[list[Trial], int]:
                                   start, int(rng.integers(2**31)), faults))
         trials.append(run_trial(cell, w.index, compile_look_set(w.index), serial, start,
                                 target, skill))
-    return trials, 0
+    return trials
 
 
 def report(trials: list[Trial], args: argparse.Namespace) -> None:
@@ -193,7 +184,7 @@ def main() -> None:
     args = parser.parse_args()
     t0 = time.perf_counter()
     with tempfile.TemporaryDirectory(prefix="reorient-gate-") as tmp:
-        trials, _ = sample(args, Path(tmp))
+        trials = sample(args, Path(tmp))
     report(trials, args)
     print(f"run time {time.perf_counter() - t0:.1f} s")
 

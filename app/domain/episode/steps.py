@@ -140,14 +140,7 @@ class Steps:
 
     def match(self, view: str, rnd: int, image: str, retry: int) -> None:
         """Ask the model role for per-region scores of one LOOK image (eq. 12)."""
-        regions = [
-            {
-                "id": r.id,
-                "description": r.description,
-                "signature": r.signature.model_dump(mode="json"),
-            }
-            for r in self.ix.spec.regions
-        ]
+        regions = self.ix.region_descriptions()
         self.dispatch(
             "MatchRegions",
             {"view": view, "round": rnd, "image_sha256": image, "regions": regions, "retry": retry},

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from functools import cached_property
+from typing import Any
 
 from app.domain.spec.model import (
     Concept,
@@ -36,6 +37,11 @@ class SpecIndex:
     def revision(self) -> str:
         """Content hash of the specification."""
         return revision(self.spec)
+
+    def region_descriptions(self) -> list[dict[str, Any]]:
+        """d_S(f) of eq. 12 for every region: what a region matcher is shown, nothing more."""
+        return [{"id": r.id, "description": r.description,
+                 "signature": r.signature.model_dump(mode="json")} for r in self.spec.regions]
 
     def scannable(self, configuration_id: str) -> tuple[str, ...]:
         """Specification regions in the scan slots of a configuration: M_x(F_scan(x))."""
