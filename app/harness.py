@@ -56,7 +56,7 @@ class InProcessCell:
               specimen: str | dict[str, Any] = "conforming",
               configuration: str = "A-up.E-left", seed: int = 11,
               faults: dict[str, Any] | None = None, instruction: str = INSTRUCTION,
-              budgets: ev.Budgets | None = None) -> str:
+              budgets: ev.Budgets | None = None, method: ev.Method = "frame") -> str:
         """Place a part and accept a work order for it; returns the episode id."""
         rev = self.register(spec)
         serial = f"P-{order_id}"
@@ -67,7 +67,7 @@ class InProcessCell:
         order = ev.WorkOrderAccepted(
             episode_id=episode_id_for(order_id), order_id=order_id, specification=rev,
             specification_id=str(doc["id"]), instruction=instruction, part_serial=serial,
-            budgets=budgets or ev.Budgets())
+            budgets=budgets or ev.Budgets(), method=method)
         episode_id, _ = self.container.service.accept(order)
         return episode_id
 

@@ -87,7 +87,7 @@ def build_report(
             verdict = e
     statuses = {s["requirement"]: s for s in state.statuses}
     requirements = []
-    for rid in state.scope:
+    for rid in state.reported:
         r = index.requirements[rid]
         rec = admitted.get(rid)
         rel = relations.get(rid)
@@ -130,8 +130,10 @@ def build_report(
         "unresolved_reason": state.unresolved_reason,
         "scope": {
             "concepts": list(state.concepts),
-            "requirements": [{"id": r, "via": state.scope_via.get(r)} for r in state.scope],
+            "requirements": [{"id": r, "via": state.scope_via.get(r)} for r in state.reported],
+            "acquired": list(state.scope),
         },
+        "method": state.method,
         "requirements": requirements,
         "correspondence": correspondence,
         "timeline": _timeline(events),

@@ -1,14 +1,18 @@
 """Behaviour of the simulated cell: wrist camera, region-matching VLM, VLA and profiler.
 
 Each method is a device or model as a worker would drive it; randomness comes only from
-`world.draw(part seed, purpose, command id)`, so a re-delivered command reproduces its draw.
+`world.draw(part seed, purpose, command ordinal)`, so a re-delivered command reproduces its
+draw, and two episodes of one part seed that issue the same commands (a benchmark unit's
+PASS-spec and FAIL-spec runs) see the same VLM, VLA and profiler behaviour.
 """
 
 from __future__ import annotations
 
 import json
+import re
 import time
 from dataclasses import dataclass, replace
+from functools import lru_cache
 from typing import Any
 
 import numpy as np
@@ -16,16 +20,46 @@ import numpy as np
 from app.domain.acquisition import AcquisitionPlan
 from app.domain.metrology.scan import HeightMap
 from app.domain.spec import SpecIndex, parse_specification
+from app.sim.asbuilt import FaceAsBuilt
 from app.sim.profiler import Placement, ProfilerModel, simulate_scan
 from app.sim.specimen import face_as_built, parse_specimen
 from app.sim.world import PartState, SimWorld, draw, random_placement
 
 LOOK_SECONDS, MATCH_SECONDS, REORIENT_SECONDS, SORT_SECONDS = 2.0, 0.8, 12.0, 8.0
+CHOOSE_SECONDS = 4.0     # one decision of the vlm_direct controller (multi-image prompt)
 
 
 # The cell's profiler: the LJ-X8200 model with a measurement arm whose sweep speed varies by 1 %
 # rms (the commanded-speed grid is then wrong by tens of µm; the pose log corrects it).
 DEFAULT_PROFILER = ProfilerModel(sweep_jitter=0.01)
+
+
+_ORDINAL = re.compile(r"\.(c\d+)$")
+
+
+def draw_key(command_id: str) -> str:
+    """The part of a command id a draw is keyed on: its ordinal in the episode (`c0007`).
+
+    The episode prefix is left out so that one part seed and one command sequence always draw
+    alike; an id of another form is used whole.
+    """
+    m = _ORDINAL.search(command_id)
+    return m.group(1) if m else command_id
+
+
+@lru_cache(maxsize=32)
+def _sweep(face: FaceAsBuilt, placement: Placement, plan: AcquisitionPlan,
+           model: ProfilerModel, seed: int, key: str, direction: int,
+           shrink: float) -> HeightMap:
+    """One simulated sweep, a pure function of its arguments (memoized: the PASS-spec and
+    FAIL-spec episodes of a benchmark unit sweep the same face with the same draw)."""
+    hm = simulate_scan(face, placement, plan, model, draw(seed, "scan", key, direction),
+                       patch_shrink_mm=shrink, direction=direction)
+    for name in ("height", "code", "row_time_s", "pose_time_s", "pose_v_mm", "v_axis_mm"):
+        array = getattr(hm, name, None)
+        if array is not None:
+            array.flags.writeable = False       # shared between callers: read-only
+    return hm
 
 
 def pace(time_scale: float, seconds: float) -> None:
@@ -127,7 +161,7 @@ class SimCell:
         if part.matches <= f.invalid_match_outputs:
             return {"face_Z9": 0.9, "not-a-region": 0.8}
         seen = json.loads(image)
-        rng = draw(part.seed, "vlm", command_id)
+        rng = draw(part.seed, "vlm", draw_key(command_id))
         # The noise and the swap come first in the stream, so with the confusion modes below
         # off (their rates 0 draw nothing) every score is what it was before they existed.
         noise = [rng.normal(0.0, f.vlm_noise) for _ in regions]
@@ -177,7 +211,7 @@ class SimCell:
                 return p
             ix = self.index(p)
             f = p.faults
-            rng = draw(p.seed, "vla", command_id)
+            rng = draw(p.seed, "vla", draw_key(command_id))
             if p.reorients < len(f.reorient_outcomes):
                 outcome = f.reorient_outcomes[p.reorients]
             else:
@@ -196,7 +230,7 @@ class SimCell:
                         or config
             elif outcome == "drop":
                 location = "floor"
-            placement = random_placement(p.seed, f, "reorient", command_id)
+            placement = random_placement(p.seed, f, "reorient", draw_key(command_id))
             return p.model_copy(update={
                 "configuration": config, "location": location, "placement": placement,
                 "reorients": p.reorients + 1, "applied": {**p.applied, command_id: outcome}})
@@ -230,9 +264,8 @@ class SimCell:
         shrink = f.patch_shrink_mm if part.scans <= f.patch_shrink_scans else 0.0
         model = replace(self.profiler, missing_rate=f.missing_rate)
         placement = Placement(**part.placement)
-        rng = draw(part.seed, "scan", command_id, direction)
-        hm = simulate_scan(face, placement, plan, model, rng, patch_shrink_mm=shrink,
-                           direction=direction)
+        hm = _sweep(face, placement, plan, model, part.seed, draw_key(command_id), direction,
+                    shrink)
         length = plan.patch_v_mm[1] - plan.patch_v_mm[0] + 2 * plan.lead_mm
         seconds = 3.0 + length / plan.v_s_mm_s
         prov = {**self._provenance(part, command_id), "sim_physical_region": region,

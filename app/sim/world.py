@@ -40,6 +40,12 @@ class SimFaults(BaseModel):
     vlm_duplicate_face_rate: float = Field(default=0.0, ge=0, le=1)  # side view reads the top
     vlm_multiview_penalty: float = Field(default=0.0, ge=0, le=5)  # x(1+k) per extra slot
     invalid_match_outputs: int = Field(default=0, ge=0)     # first k region matches name junk ids
+    # The vlm_direct controller (app/sim/agent.py); FRAME and exhaustive episodes never ask it.
+    agent_scope_omission_rate: float = Field(default=0.10, ge=0, le=1)
+    agent_relation_expand_rate: float = Field(default=0.5, ge=0, le=1)
+    agent_rescan_rate: float = Field(default=0.5, ge=0, le=1)
+    agent_premature_rate: float = Field(default=0.05, ge=0, le=1)
+    agent_misjudge_rate: float = Field(default=0.03, ge=0, le=1)
     missing_rate: float = Field(default=0.002, ge=0, le=0.5)
     placement_jitter_mm: float = Field(default=0.3, ge=0, le=3)
     placement_yaw_deg: float = Field(default=0.3, ge=0, le=5)

@@ -6,7 +6,8 @@ from app.catalog import Catalog
 from app.domain.episode import events as ev
 from app.domain.scope import ground_by_vocabulary
 from app.ledger import BlobStore, ClaimedCommand
-from app.sim.cell import MATCH_SECONDS, SimCell
+from app.sim.agent import SimController
+from app.sim.cell import CHOOSE_SECONDS, MATCH_SECONDS, SimCell
 from app.workers.runner import Handler
 
 
@@ -15,10 +16,22 @@ class EmbeddedModels:
 
     def __init__(self, cell: SimCell, blobs: BlobStore, catalog: Catalog) -> None:
         self.cell, self.blobs, self.catalog = cell, blobs, catalog
+        self.controller = SimController(cell)
 
     def handlers(self) -> dict[str, Handler]:
         """Command type -> handler."""
-        return {"GroundInstruction": self.ground, "MatchRegions": self.match}
+        return {"GroundInstruction": self.ground, "MatchRegions": self.match,
+                "ChooseAction": self.choose}
+
+    def choose(self, cmd: ClaimedCommand) -> ev.Event:
+        """vlm_direct: the simulated controlling VLM picks the next action."""
+        p = cmd.payload
+        obs = p["observation"]
+        images = {v: self.blobs.get(sha) for v, sha in obs.get("images", {}).items()}
+        c = self.controller.choose(self.catalog.index(p["specification"]), p, cmd.command_id,
+                                   images)
+        return ev.ActionChosen(command_id=cmd.command_id, duration_s=CHOOSE_SECONDS,
+                               backend="embedded", **c)
 
     def ground(self, cmd: ClaimedCommand) -> ev.Event:
         """Ground the instruction to concept ids of S."""

@@ -34,8 +34,9 @@ class SimProfiler:
                                                direction=direction)
             pace(self.time_scale, seconds)
             total += seconds
-            shas.append(self.blobs.put(scan_to_bytes(hm, {
-                "command_id": cmd.command_id, "requested_region": p["region"]})))
+            # The file names what was asked, not which command asked: the ScanAcquired event
+            # links command and blob, and identical sweeps share one content-addressed blob.
+            shas.append(self.blobs.put(scan_to_bytes(hm, {"requested_region": p["region"]})))
         return ev.ScanAcquired(command_id=cmd.command_id, region=p["region"], scan_sha256=shas[0],
                                reverse_scan_sha256=shas[1] if len(shas) > 1 else None,
                                shape=(int(hm.height.shape[0]), int(hm.height.shape[1])),

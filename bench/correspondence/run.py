@@ -36,12 +36,12 @@ from pathlib import Path
 
 import numpy as np
 
+from app.benchmark.stats import percent
 from app.domain.correspondence import compile_look_set, gate
 from app.domain.spec import SpecIndex
 from app.sim.cell import SimCell
 from app.sim.world import SimFaults, SimWorld, new_part
 from app.world import Workpiece, load_world
-from bench.stats import percent
 
 EXECUTIONS = 3
 # tab:surface-correspondence: candidate acc., wrong release / trial, abstention, released

@@ -24,10 +24,10 @@ import argparse
 from collections import defaultdict
 from pathlib import Path
 
+from app.benchmark.stats import percent
 from app.domain.scope import expand, ground_by_vocabulary
 from app.domain.spec import SpecIndex
 from app.world import TASK_FAMILIES, TASK_FAMILY_NAMES, load_world, scope_levels
-from bench.stats import percent
 
 LEVELS = ("face", "feature", "leaf")
 METHODS = ("DSE", "no expansion")

@@ -32,6 +32,7 @@ from pathlib import Path
 
 import numpy as np
 
+from app.benchmark.stats import rate
 from app.domain.correspondence import compile_look_set, gate
 from app.domain.episode.route import skill_path
 from app.domain.spec import SpecIndex
@@ -39,7 +40,6 @@ from app.sim.cell import SimCell
 from app.sim.world import SimFaults, SimWorld, new_part
 from app.world import TASK_FAMILIES, Workpiece, load_world
 from bench.correspondence.run import observe
-from bench.stats import rate
 
 OUTCOMES = ("success", "wrong_flip", "noop", "drop")
 PAPER = {"w/o correspondence gate": ((15, 15), (25, 25)),

@@ -10,7 +10,7 @@ import numpy as np
 
 from app.domain.correspondence import gate
 from app.domain.spec import SpecIndex, parse_specification
-from app.sim.cell import MISCOUNT_GAP, SimCell, _similarity
+from app.sim.cell import MISCOUNT_GAP, SimCell, _similarity, draw_key
 from app.sim.world import SimFaults, SimWorld, draw, new_part
 from bench.correspondence.run import direct_judgment
 from tests.factories import spec_document, specimen_document
@@ -40,7 +40,7 @@ def old_match(seed: int, image: bytes, regs: list[dict[str, Any]], command: str,
               noise: float, confusion: float) -> dict[str, float]:
     """`SimCell.match` as it was before the confusion modes (its sharp-image branch)."""
     seen = json.loads(image)
-    rng = draw(seed, "vlm", command)
+    rng = draw(seed, "vlm", draw_key(command))   # draws are keyed by the command ordinal
     out: dict[str, float] = {}
     for reg in regs:
         base = max(_similarity(v["signature"], reg["signature"]) for v in seen["visible"])

@@ -8,6 +8,7 @@ from typing import Any
 ROLE_OF: dict[str, str] = {
     "GroundInstruction": "model",
     "MatchRegions": "model",
+    "ChooseAction": "model",
     "Look": "robot",
     "Reorient": "robot",
     "Sort": "robot",

@@ -11,6 +11,7 @@ from __future__ import annotations
 from collections.abc import Callable, Sequence
 from typing import Any
 
+from app.domain.episode import direct
 from app.domain.episode import events as ev
 from app.domain.episode.state import EpisodeState, evolve
 from app.domain.episode.steps import Decision, EpisodeContext, Steps
@@ -48,7 +49,10 @@ def decide(
         if before.order is not None:
             return Decision((), ())
         b.state = evolve(b.state, incoming)
-        b.ground()
+        if b.state.method == "vlm_direct":
+            direct.start(b)
+        else:
+            b.ground()
         return Decision(tuple(b.events), tuple(b.commands))
     payload = _pending(before, incoming)
     if (
@@ -58,7 +62,10 @@ def decide(
     ):
         return Decision((), ())  # stale or duplicate outcome: recorded, but decides nothing
     b.state = evolve(b.state, incoming)
-    handler = _INPUT_HANDLERS[type(incoming)]
+    table = direct.HANDLERS if b.state.method == "vlm_direct" else _INPUT_HANDLERS
+    handler = table.get(type(incoming), _INPUT_HANDLERS.get(type(incoming)))
+    if handler is None:
+        return Decision((), ())          # an outcome this method never asked for
     handler(b, incoming, payload, scans)
     return Decision(tuple(b.events), tuple(b.commands))
 
@@ -79,7 +86,12 @@ def _on_grounded(b: Steps, e: ev.InstructionGrounded, payload: dict, scan: objec
         return
     via = expand(b.ix, concepts)
     b.emit(ev.ScopeGrounded(concepts=list(concepts), grounder=e.grounder))
-    b.emit(ev.ScopeExpanded(requirements=list(via), via=via))
+    if b.state.method == "exhaustive":
+        # The reusable per-part routine: acquire every registered requirement, report R-hat.
+        every = {r.id: via.get(r.id, "exhaustive routine") for r in b.ix.spec.requirements}
+        b.emit(ev.ScopeExpanded(requirements=list(every), via=every, report=list(via)))
+    else:
+        b.emit(ev.ScopeExpanded(requirements=list(via), via=via))
     b.start_looks("initial correspondence")
 
 

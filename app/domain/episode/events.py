@@ -43,6 +43,11 @@ class _Input(Event):
     is_input: ClassVar[bool] = True
 
 
+# How an episode is run: FRAME, or one of the paper's two autonomous baselines, which use the same
+# cell, workers, operators and budgets (the benchmark compares them on identical work orders).
+Method = Literal["frame", "exhaustive", "vlm_direct"]
+
+
 class WorkOrderAccepted(_Input):
     episode_id: str
     order_id: str
@@ -52,6 +57,7 @@ class WorkOrderAccepted(_Input):
     part_serial: str
     cell: str = "sim"
     budgets: Budgets = Budgets()
+    method: Method = "frame"
 
 
 class _Outcome(_Input):
@@ -101,6 +107,22 @@ class PartSorted(_Outcome):
     bin: str
 
 
+class ActionChosen(_Outcome):
+    """vlm_direct: the controlling VLM's next action and its running notes (its context).
+
+    `action` is LOOK, REORIENT {skill}, SCAN {region, requirements} or FINISH {verdict, statuses,
+    based_on, constituents}; `scope` is the requirement set it decided to report on.
+    """
+
+    model: str
+    action: str
+    args: dict[str, Any] = Field(default_factory=dict)
+    scope: list[str] = Field(default_factory=list)
+    believed_configuration: str | None = None
+    notes: dict[str, Any] = Field(default_factory=dict)
+    rationale: str = ""
+
+
 class ActionFailed(_Outcome):
     action: str
     error: str
@@ -131,6 +153,9 @@ class ScopeGrounded(Event):
 class ScopeExpanded(Event):
     requirements: list[str]
     via: dict[str, str]
+    # The requested scope R-hat when the acquisition scope is wider (exhaustive inspection
+    # acquires every registered requirement and reports these); empty: the same as requirements.
+    report: list[str] = Field(default_factory=list)
 
 
 class ModelOutputRejected(Event):
@@ -227,6 +252,30 @@ class VerdictAuthorized(Event):
     authorized_by: str = "deterministic-evaluator"
 
 
+class ReadingsTaken(Event):
+    """vlm_direct: what the geometric operators returned for a scan, none of it gated.
+
+    `admissible` is what the deterministic admissibility checks would have said; the VLM is
+    given the values and decides for itself.
+    """
+
+    scan_command_id: str
+    region: str
+    configuration: str | None
+    readings: list[dict[str, Any]]
+
+
+class DirectVerdictReleased(Event):
+    """vlm_direct: the verdict, statuses and report the VLM released (no evaluator, no audit)."""
+
+    verdict: Literal["PASS", "NO-PASS"]
+    scope: list[str]
+    statuses: dict[str, bool]
+    based_on: dict[str, str | None]
+    constituents: dict[str, list[str]] = Field(default_factory=dict)
+    model: str = ""
+
+
 class EpisodeUnresolved(Event):
     reason: str
     uncovered: list[str]
@@ -249,6 +298,7 @@ EVENT_TYPES: dict[str, type[Event]] = {
         ReorientInterrupted,
         PartSorted,
         ActionFailed,
+        ActionChosen,
         ActionDispatched,
         GroundingRejected,
         ScopeGrounded,
@@ -264,6 +314,8 @@ EVENT_TYPES: dict[str, type[Event]] = {
         ScanDiagnosed,
         ConformanceEvaluated,
         VerdictAuthorized,
+        ReadingsTaken,
+        DirectVerdictReleased,
         EpisodeUnresolved,
         EpisodeClosed,
     )

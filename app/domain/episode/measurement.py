@@ -99,11 +99,31 @@ def register(scans: Sequence[HeightMap], *, pose_sync: bool = True) -> HeightMap
 
 
 def measure_scan(index: SpecIndex, scans: Sequence[HeightMap], region_id: str,
-                 requirement_ids: Sequence[str], *, pose_sync: bool = True) -> RegionMeasurement:
-    """The one measurement path for episodes, offline measurement and recertification."""
-    return measure_region(register(scans, pose_sync=pose_sync),
-                          region_geometry(index, region_id), tasks(index, requirement_ids),
-                          admissibility(index))
+                 requirement_ids: Sequence[str], *, pose_sync: bool = True,
+                 scan_keys: tuple[str, ...] | None = None) -> RegionMeasurement:
+    """The one measurement path for episodes, offline measurement and recertification.
+
+    `scan_keys` (the scans' blob hashes) lets a repeated measurement of the same bytes with the
+    same geometry, tasks and admissibility parameters reuse the first result; the metrology
+    never sees tolerances, so a PASS-spec and a FAIL-spec revision share it.
+    """
+    geometry, todo, params = (region_geometry(index, region_id), tasks(index, requirement_ids),
+                              admissibility(index))
+    if scan_keys is None:
+        return measure_region(register(scans, pose_sync=pose_sync), geometry, todo, params)
+    key = (scan_keys, pose_sync, geometry, todo, params)
+    hit = _MEASURED.pop(key, None)
+    if hit is None:
+        hit = measure_region(register(scans, pose_sync=pose_sync), geometry, todo, params)
+    _MEASURED[key] = hit
+    while len(_MEASURED) > _MEASURED_MAX:
+        _MEASURED.pop(next(iter(_MEASURED)))
+    return hit
+
+
+# Least-recently-used results of measure_scan by content key: a pure function's memo.
+_MEASURED: dict[tuple[Any, ...], RegionMeasurement] = {}
+_MEASURED_MAX = 64
 
 
 def admissibility(index: SpecIndex) -> AdmissibilityParams:

@@ -40,6 +40,7 @@ class EpisodeState:
     concepts: tuple[str, ...] = ()
     scope: tuple[str, ...] = ()  # R-hat
     scope_via: Mapping[str, str] = field(default_factory=_empty)
+    report_scope: tuple[str, ...] = ()  # requested scope when acquisition is wider (exhaustive)
     configuration: str | None = None  # x-hat (None = bottom: no scan authorized)
     gate_snapshot: Mapping[str, float] = field(default_factory=_empty)
     candidate: str | None = None  # post-REORIENT candidate awaiting LOOK verification
@@ -59,6 +60,7 @@ class EpisodeState:
     grounding_attempts: int = 0
     reorients_used: int = 0
     reacquires_used: Mapping[str, int] = field(default_factory=_empty)
+    scans_dispatched: Mapping[str, int] = field(default_factory=_empty)
     model_retries_used: Mapping[str, int] = field(default_factory=_empty)
     sort_attempts: int = 0
     pending: Mapping[str, Pending] = field(default_factory=_empty)
@@ -68,11 +70,27 @@ class EpisodeState:
     unresolved_reason: str | None = None
     sorted_to: str | None = None
     closed: bool = False
+    # vlm_direct only: the controller's running notes, decisions asked for, the current LOOK
+    # batch's images and the latest operator reading of each requirement
+    direct_notes: Mapping[str, Any] = field(default_factory=_empty)
+    direct_steps: int = 0
+    direct_images: Mapping[str, str] = field(default_factory=_empty)
+    direct_readings: Mapping[str, Mapping[str, Any]] = field(default_factory=_empty)
 
     @property
     def budgets(self) -> ev.Budgets:
         """The budgets fixed by the work order."""
         return self.order.budgets if self.order else ev.Budgets()
+
+    @property
+    def method(self) -> str:
+        """frame | exhaustive | vlm_direct."""
+        return self.order.method if self.order else "frame"
+
+    @property
+    def reported(self) -> tuple[str, ...]:
+        """The requirements the report and verdict cover (R-hat)."""
+        return self.report_scope or self.scope
 
 
 def evolve(state: EpisodeState, event: ev.Event) -> EpisodeState:
@@ -109,6 +127,7 @@ def _dispatched(s: EpisodeState, e: ev.ActionDispatched) -> EpisodeState:
             look_round=e.payload["round"],
             round_views=tuple(e.request["views"]),
             round_scores=EMPTY,
+            direct_images=EMPTY,
             phase="looking",
         )
     if e.action == "Scan":
@@ -116,7 +135,9 @@ def _dispatched(s: EpisodeState, e: ev.ActionDispatched) -> EpisodeState:
         used = dict(s.reacquires_used)
         if e.payload["attempt"] > 1:
             used[region] = used.get(region, 0) + 1
-        return replace(s, reacquires_used=_frozen(used), phase="scanning")
+        sent = {**s.scans_dispatched, region: s.scans_dispatched.get(region, 0) + 1}
+        return replace(s, reacquires_used=_frozen(used), scans_dispatched=_frozen(sent),
+                       phase="scanning")
     if e.action == "Reorient":
         return replace(
             s,
@@ -134,6 +155,8 @@ def _dispatched(s: EpisodeState, e: ev.ActionDispatched) -> EpisodeState:
         )
     if e.action == "Sort":
         return replace(s, phase="sorting", sort_attempts=s.sort_attempts + 1)
+    if e.action == "ChooseAction":
+        return replace(s, direct_steps=s.direct_steps + 1)
     if e.action == "MatchRegions" and e.payload.get("retry", 0):
         used = dict(s.model_retries_used)
         used[e.payload["view"]] = used.get(e.payload["view"], 0) + 1
@@ -148,6 +171,9 @@ def _matched(s: EpisodeState, e: ev.RegionsMatched) -> EpisodeState:
 
 
 def _model_rejected(s: EpisodeState, e: ev.ModelOutputRejected) -> EpisodeState:
+    if e.view == "controller":          # vlm_direct: the controller's retries
+        used = {**s.model_retries_used, "controller": s.model_retries_used.get("controller", 0) + 1}
+        return replace(s, model_retries_used=_frozen(used))
     rest = {k: v for k, v in s.round_scores.items() if k != e.view}
     return replace(s, round_scores=_frozen(rest))
 
@@ -210,7 +236,36 @@ def _scoped(s: EpisodeState, e: ev.ScopeGrounded) -> EpisodeState:
 
 
 def _expanded(s: EpisodeState, e: ev.ScopeExpanded) -> EpisodeState:
-    return replace(s, scope=tuple(e.requirements), scope_via=_frozen(e.via))
+    return replace(s, scope=tuple(e.requirements), scope_via=_frozen(e.via),
+                   report_scope=tuple(e.report))
+
+
+def _looked(s: EpisodeState, e: ev.LookObserved) -> EpisodeState:
+    if s.method != "vlm_direct" or e.command_id not in s.pending:
+        return s
+    if s.pending[e.command_id].payload.get("round") != s.look_round:
+        return s
+    return replace(s, direct_images=_frozen({**s.direct_images, e.view: e.image_sha256}))
+
+
+def _chosen(s: EpisodeState, e: ev.ActionChosen) -> EpisodeState:
+    if e.command_id not in s.pending:
+        return s
+    scope = tuple(e.scope) if e.scope else s.scope
+    return replace(s, direct_notes=_frozen(e.notes), scope=scope,
+                   configuration=e.believed_configuration)
+
+
+def _read(s: EpisodeState, e: ev.ReadingsTaken) -> EpisodeState:
+    latest = {str(r["requirement"]): _frozen({**r, "scan_command_id": e.scan_command_id})
+              for r in e.readings}
+    return replace(s, direct_readings=_frozen({**s.direct_readings, **latest}))
+
+
+def _released_directly(s: EpisodeState, e: ev.DirectVerdictReleased) -> EpisodeState:
+    rows = tuple(_frozen({"requirement": r, "conforming": ok, "claimed_by": e.model})
+                 for r, ok in e.statuses.items())
+    return replace(s, outcome=e.verdict, statuses=rows)
 
 
 def _evaluated(s: EpisodeState, e: ev.ConformanceEvaluated) -> EpisodeState:
@@ -256,4 +311,8 @@ _HANDLERS: dict[type, Any] = {
     ev.EpisodeUnresolved: _unresolved,
     ev.PartSorted: _sorted,
     ev.EpisodeClosed: _closed,
+    ev.LookObserved: _looked,
+    ev.ActionChosen: _chosen,
+    ev.ReadingsTaken: _read,
+    ev.DirectVerdictReleased: _released_directly,
 }

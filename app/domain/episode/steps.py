@@ -290,7 +290,7 @@ class Steps:
     def finish(self) -> None:
         """Evaluate conformance and Psi over complete coverage; authorize the verdict."""
         s = self.state
-        outcome, statuses = verdict(self.ix, s.scope, s.evidence)
+        outcome, statuses = verdict(self.ix, s.reported, s.evidence)
         rows = [
             {**st.__dict__, "scan_command_id": s.evidence[st.requirement].scan_command_id}
             for st in statuses
@@ -312,7 +312,9 @@ class Steps:
         region = payload["region"]
         todo = [r for r in payload["requirements"] if r not in s.evidence]
         plan = plan_from_dict(payload["plan"])
-        result = measure_scan(self.ix, scans, region, todo, pose_sync=plan.pose_sync)
+        keys = (e.scan_sha256,) + ((e.reverse_scan_sha256,) if e.reverse_scan_sha256 else ())
+        result = measure_scan(self.ix, scans, region, todo, pose_sync=plan.pose_sync,
+                              scan_keys=keys)
         for m in result.measurements:
             details = finite(m.details)
             if m.admissible and m.value_mm is not None:

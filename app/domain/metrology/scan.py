@@ -30,7 +30,8 @@ reader accepts both and ignores members it does not know. Heights are stored as 
 float32 would resolve 4 nm at 40 mm: recertification re-derives every measurement from the stored
 bytes, and only a lossless copy of the measured array guarantees bit-identical results. Members
 carry a fixed ZIP timestamp so the same scan always encodes to the same bytes (the blob store
-addresses it by hash).
+addresses it by hash). ``height.npy`` is stored uncompressed: deflate only removes the NaN area
+of a map, and took most of an episode's time doing it; every other member is deflated.
 """
 
 from __future__ import annotations
@@ -208,9 +209,11 @@ def _npy_bytes(array: np.ndarray) -> bytes:
     return buffer.getvalue()
 
 
-def _member(name: str) -> zipfile.ZipInfo:
+def _member(name: str, *, stored: bool = False) -> zipfile.ZipInfo:
+    """An archive member; `stored` for the heights, whose micrometre noise deflate cannot
+    shrink by more than the NaN area (about a third) at ~0.9 s per 3.8 M-point map."""
     info = zipfile.ZipInfo(name, date_time=_ZIP_EPOCH)
-    info.compress_type = zipfile.ZIP_DEFLATED
+    info.compress_type = zipfile.ZIP_STORED if stored else zipfile.ZIP_DEFLATED
     info.external_attr = 0o644 << 16
     return info
 
@@ -236,7 +239,8 @@ def scan_to_bytes(hm: HeightMap, extra_meta: Mapping[str, Any] | None = None) ->
     meta_json = json.dumps(document, sort_keys=True, allow_nan=False).encode("utf-8")
     buffer = io.BytesIO()
     with zipfile.ZipFile(buffer, "w") as archive:
-        archive.writestr(_member("height.npy"), _npy_bytes(hm.height.astype("<f8", copy=False)))
+        heights = _npy_bytes(hm.height.astype("<f8", copy=False))
+        archive.writestr(_member("height.npy", stored=True), heights)
         archive.writestr(_member("code.npy"), _npy_bytes(hm.code))
         archive.writestr(_member("meta.json"), meta_json)
         for name in _TIMING:
