@@ -18,6 +18,8 @@ ledger_cli = typer.Typer(no_args_is_help=True, help="Ledger integrity.")
 sim_cli = typer.Typer(no_args_is_help=True, help="The simulated cell.")
 cli.add_typer(ledger_cli, name="ledger")
 cli.add_typer(sim_cli, name="sim")
+bench_cli = typer.Typer(no_args_is_help=True, help="The paper's experiments.")
+cli.add_typer(bench_cli, name="bench")
 
 REPO_SPECS = Path(__file__).resolve().parent.parent / "specs"
 DataDir = Annotated[Path | None, typer.Option(help="data folder (default $FRAME_DATA_DIR or "
@@ -239,6 +241,32 @@ def demo(data_dir: DataDir = None,
                     instruction=instruction, configuration=configuration, seed=seed,
                     timeout=timeout, order_id=f"demo-{stamp}", echo=typer.echo)
     raise typer.Exit(code)
+
+
+@bench_cli.command("full-system")
+def bench_full_system(
+        quick: Annotated[bool, typer.Option(help="the CI smoke manifest")] = False,
+        manifest: Annotated[Path | None, typer.Option(help="a manifest file")] = None,
+        out: Annotated[Path | None, typer.Option(help="results folder")] = None,
+        workers: Annotated[int, typer.Option(help="processes (default: one per core)")] = 0,
+        reuse: Annotated[Path | None, typer.Option(
+            help="an earlier results folder: reuse its episodes of identical units (same code "
+                 "and conditions)")] = None,
+) -> None:
+    """FRAME vs exhaustive inspection vs direct VLM control, scored, with the risk bound."""
+    from app.benchmark.full_system import default_workers
+    from app.benchmark.full_system import main as run_bench
+    from app.benchmark.manifest import MANIFESTS, ManifestError
+
+    path = manifest or MANIFESTS / ("quick.yaml" if quick else "default.yaml")
+    folder = out or MANIFESTS / "results" / path.stem
+    args = ["frame bench full-system"] + (["--quick"] if quick else []) + (
+        [f"--manifest {manifest}"] if manifest else [])
+    try:
+        run_bench(path, folder, workers or default_workers(), " ".join(args), echo=typer.echo,
+                  reuse=reuse)
+    except (ManifestError, ValueError, OSError) as exc:
+        raise typer.BadParameter(str(exc)) from None
 
 
 def main() -> None:

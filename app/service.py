@@ -68,6 +68,7 @@ class EpisodeService:
         self.ledger, self.blobs, self.catalog = ledger, blobs, catalog
         self.max_retries = max_retries
         self._context = lru_cache(maxsize=64)(self._make_context)
+        self._scans: dict[str, HeightMap] = {}
 
     def _make_context(self, rev: str) -> EpisodeContext:
         return EpisodeContext.of(self.catalog.get(rev).spec)
@@ -77,8 +78,19 @@ class EpisodeService:
         return self._context(rev)
 
     def load_scan(self, sha256: str) -> HeightMap:
-        """A stored height map by its content hash."""
-        return scan_from_bytes(self.blobs.get(sha256))[0]
+        """A stored height map by its content hash (the last few decoded are kept: a blob's
+        name is its content, so a verified decode stays valid)."""
+        hit = self._scans.pop(sha256, None)
+        if hit is None:
+            hit = scan_from_bytes(self.blobs.get(sha256))[0]
+            for array in (hit.height, hit.code, hit.row_time_s, hit.pose_time_s,
+                          hit.pose_v_mm, hit.v_axis_mm):
+                if array is not None:
+                    array.flags.writeable = False    # shared by later decisions: read-only
+        self._scans[sha256] = hit
+        while len(self._scans) > 4:
+            self._scans.pop(next(iter(self._scans)))
+        return hit
 
     def load_scans(self, event: ev.ScanAcquired) -> list[HeightMap]:
         """The height maps of one acquisition: forward sweep, then the reverse one if any."""

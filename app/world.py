@@ -36,6 +36,9 @@ TASK_FAMILY_NAMES = {"T1": "named feature", "T2": "surface anomaly / form",
                      "T3": "relation / GD&T", "T4": "declared group / interface",
                      "T5": "functional goal"}
 LEVELS = ("L1", "L2A", "L2B")
+# The CNC tier: CNC-like parts with mixed features, beside the paper's four families x LEVELS.
+CNC_LEVEL = "CNC"
+WORLD_LEVELS = (*LEVELS, CNC_LEVEL)
 # How far beyond a moved boundary the as-built value lies: a bilateral zone is shifted by this
 # many tolerances past the value, an upper limit is set to this fraction of it.
 FAIL_SHIFT_TOLERANCES = 1.0
@@ -62,8 +65,8 @@ class WorldObject(_Frozen):
 
     schema_: Literal["frame-world/1"] = Field(alias="schema")
     object: Identifier
-    family: Literal["cube", "cylinder", "bracket", "stepped_block"]
-    level: Literal["L1", "L2A", "L2B"]
+    family: Literal["cube", "cylinder", "bracket", "stepped_block", "cnc"]
+    level: Literal["L1", "L2A", "L2B", "CNC"]
     description: str = ""
     specification: str
     specimen: str
@@ -82,7 +85,9 @@ class WorldObject(_Frozen):
 
     @property
     def tier(self) -> str:
-        """L1 or L2 (the paper reports L2A and L2B together)."""
+        """L1, L2 (the paper reports L2A and L2B together) or CNC."""
+        if self.level == CNC_LEVEL:
+            return CNC_LEVEL
         return "L1" if self.level == "L1" else "L2"
 
     def task(self, task_id: str) -> Task:
@@ -91,7 +96,9 @@ class WorldObject(_Frozen):
 
 
 def _load_yaml(path: Path) -> dict[str, Any]:
-    return dict(yaml.safe_load(path.read_text(encoding="utf-8")))
+    # libyaml's loader when PyYAML has it: the pure-Python one took 4 s to read the world
+    loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+    return dict(yaml.load(path.read_text(encoding="utf-8"), Loader=loader))  # noqa: S506
 
 
 @dataclass(frozen=True)
@@ -179,10 +186,11 @@ def load_object(path: Path) -> Workpiece:
 
 
 def load_world(folder: Path = WORLD) -> list[Workpiece]:
-    """Every world object, in family then level order."""
+    """Every world object, in family then level order (the CNC tier last)."""
     pieces = [load_object(p) for p in sorted(folder.glob("*.yaml"))]
-    order = {"cube": 0, "stepped_block": 1, "cylinder": 2, "bracket": 3}
-    return sorted(pieces, key=lambda w: (order[w.entry.family], LEVELS.index(w.entry.level)))
+    order = {"cube": 0, "stepped_block": 1, "cylinder": 2, "bracket": 3, "cnc": 4}
+    return sorted(pieces, key=lambda w: (order[w.entry.family],
+                                         WORLD_LEVELS.index(w.entry.level), w.name))
 
 
 def scope_levels(index: SpecIndex, requirement_ids: tuple[str, ...] | list[str]

@@ -5,7 +5,7 @@ from __future__ import annotations
 from fastapi import FastAPI
 
 from app.api import problems
-from app.api.routes import episodes, specifications, work_orders
+from app.api.routes import episodes, risk, specifications, work_orders
 from app.bootstrap import Container, bootstrap
 
 
@@ -18,6 +18,7 @@ def create_app(container: Container | None = None) -> FastAPI:
     app.include_router(specifications.router)
     app.include_router(work_orders.router)
     app.include_router(episodes.router)
+    app.include_router(risk.router)
 
     @app.get("/healthz", tags=["operations"])
     def healthz() -> dict[str, str]:

@@ -6,7 +6,7 @@ from typing import Any
 
 from pydantic import BaseModel, ConfigDict, Field
 
-from app.domain.episode.events import Budgets
+from app.domain.episode.events import Budgets, Method
 
 
 class WorkOrderCreate(BaseModel):
@@ -20,6 +20,10 @@ class WorkOrderCreate(BaseModel):
     part_serial: str = Field(min_length=1, max_length=128, pattern=r"^[A-Za-z0-9][A-Za-z0-9_.\-]*$")
     cell: str = Field(default="sim", min_length=1, max_length=64)
     budgets: Budgets = Budgets()
+    method: Method = Field(default="frame", description=(
+        "frame (production), or one of the benchmark baselines: exhaustive (acquire every "
+        "registered requirement, report the requested ones), vlm_direct (one VLM drives the "
+        "cell with none of FRAME's gates)"))
 
 
 class WorkOrderPublic(BaseModel):

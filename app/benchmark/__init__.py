@@ -1,1 +1,1 @@
-"""The paper's headline experiment (`frame bench full-system`): manifests, runner, scoring, report."""
+"""The headline experiment (`frame bench full-system`): manifests, runner, scoring, report."""

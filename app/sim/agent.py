@@ -9,9 +9,9 @@ deterministic parts, and its errors are the kinds the paper reports for that bas
   expansion through groups, functions and relations), brings in a relation's constituents only
   with `agent_relation_expand_rate`, and with `agent_scope_omission_rate` drops one requirement;
 - correspondence: it judges the whole configuration from the LOOK images in one joint prompt
-  (the simulated VLM's direct judgment, with its multi-view penalty) and takes the best without a
-  margin, an abstention or a post-REORIENT check: a completed REORIENT is believed to have done
-  what was asked (`every completed action is admitted`);
+  (the simulated VLM's direct judgment, with its multi-view penalty) and takes the best, with no
+  score or margin threshold and no abstention; after a REORIENT it looks again and believes its
+  own judgment, or with `agent_skip_look_rate` believes the VLA's report without looking;
 - evidence: it uses every value the operators return, admissible or not; a missing value is
   re-scanned with `agent_rescan_rate`, otherwise the requirement is left unmeasured;
 - completion: with `agent_premature_rate` after a scan it decides it has seen enough;
@@ -71,8 +71,8 @@ class SimController:
             notes["config"] = self._judge(ix, payload, command_id, images)
         elif kind == "reorient":
             x = notes.get("config")
-            done = obs.get("reported") == "completed" and x is not None
-            notes["config"] = ix.apply_skill(x, obs["skill"]) if done else None
+            trust = obs.get("reported") == "completed" and rng.random() < f.agent_skip_look_rate
+            notes["config"] = ix.apply_skill(x, obs["skill"]) if trust and x else None
         elif kind == "readings":
             stop = self._read(ix, notes, obs, f, rng)
             if stop is not None:
@@ -154,7 +154,8 @@ class SimController:
         if x is None:
             return self._act(ix, notes, "LOOK", {}, "pose unknown")
         while notes["plan"]:
-            regions = list(dict.fromkeys(ix.requirements[r].region for r in notes["plan"]))
+            regions = [g for g in dict.fromkeys(ix.requirements[r].region
+                                                for r in notes["plan"]) if g is not None]
             here = [g for g in regions if g in ix.scannable(x)]
             if here:
                 g = here[0]

@@ -26,7 +26,9 @@ from app.sim.specimen import face_as_built, parse_specimen
 from app.sim.world import PartState, SimWorld, draw, random_placement
 
 LOOK_SECONDS, MATCH_SECONDS, REORIENT_SECONDS, SORT_SECONDS = 2.0, 0.8, 12.0, 8.0
-CHOOSE_SECONDS = 4.0     # one decision of the vlm_direct controller (multi-image prompt)
+# One decision of the vlm_direct controller: a prompt carrying S, its notes and up to three
+# LOOK images, answered with a structured action (the region matcher's prompt is one image).
+CHOOSE_SECONDS = 6.0
 
 
 # The cell's profiler: the LJ-X8200 model with a measurement arm whose sweep speed varies by 1 %

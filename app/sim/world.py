@@ -46,6 +46,7 @@ class SimFaults(BaseModel):
     agent_rescan_rate: float = Field(default=0.5, ge=0, le=1)
     agent_premature_rate: float = Field(default=0.05, ge=0, le=1)
     agent_misjudge_rate: float = Field(default=0.03, ge=0, le=1)
+    agent_skip_look_rate: float = Field(default=0.0, ge=0, le=1)
     missing_rate: float = Field(default=0.002, ge=0, le=0.5)
     placement_jitter_mm: float = Field(default=0.3, ge=0, le=3)
     placement_yaw_deg: float = Field(default=0.3, ge=0, le=5)

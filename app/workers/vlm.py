@@ -52,6 +52,17 @@ MATCHING_PROMPT = (
 )
 
 
+CONTROLLER_PROMPT = (
+    "You run an inspection cell on your own: a part on a stage, a wrist camera (LOOK), a robot "
+    "that reorients the part with named skills (REORIENT), a laser profiler that scans the "
+    "region in the scan slot and returns measured values (SCAN). From the instruction and the "
+    "part specification, decide which requirements to report, which action to take next and, "
+    "when done, the status of every reported requirement and the verdict (FINISH). Keep "
+    "whatever you need to remember in 'notes' (it is given back to you next time). Answer "
+    "with the JSON object the schema describes."
+)
+
+
 class ModelServiceError(DeviceError):
     """The model service gave no usable answer."""
 
@@ -132,6 +143,41 @@ def region_scores_schema(region_ids: Sequence[str]) -> dict[str, Any]:
     }
 
 
+def _nullable(schema: dict[str, Any]) -> dict[str, Any]:
+    return {"anyOf": [schema, {"type": "null"}]}
+
+
+def controller_schema(spec: Specification) -> dict[str, Any]:
+    """Response schema of one controller decision, every identifier an enum over S.
+
+    Strict mode allows no free-form objects, so statuses, evidence citations and relation
+    constituents are lists of records and the notes are a string.
+    """
+    reqs = {"type": "string", "enum": [r.id for r in spec.requirements]}
+    regions = {"type": "string", "enum": [r.id for r in spec.regions]}
+    skills = {"type": "string", "enum": [k.id for k in spec.presentation.skills] or [""]}
+    configs = {"type": "string", "enum": [c.id for c in spec.presentation.configurations]}
+
+    def record(**props: Any) -> dict[str, Any]:
+        return {"type": "object", "properties": props, "required": list(props),
+                "additionalProperties": False}
+
+    args = record(
+        skill=_nullable(skills), region=_nullable(regions), target_region=_nullable(regions),
+        requirements={"type": "array", "items": reqs},
+        verdict=_nullable({"type": "string", "enum": ["PASS", "NO-PASS"]}),
+        statuses={"type": "array", "items": record(requirement=reqs,
+                                                   conforming={"type": "boolean"})},
+        based_on={"type": "array", "items": record(
+            requirement=reqs, scan_command_id=_nullable({"type": "string"}))},
+        constituents={"type": "array", "items": record(
+            requirement=reqs, parts={"type": "array", "items": reqs})})
+    return record(action={"type": "string", "enum": ["LOOK", "REORIENT", "SCAN", "FINISH"]},
+                  args=args, scope={"type": "array", "items": reqs},
+                  believed_configuration=_nullable(configs), notes={"type": "string"},
+                  rationale={"type": "string"})
+
+
 def vocabulary(spec: Specification) -> list[dict[str, Any]]:
     """What the grounder may see of S: concept id, kind, name and aliases, never values."""
     return [{"id": c.id, "kind": c.kind, "name": c.name, "aliases": list(c.aliases)}
@@ -168,6 +214,11 @@ class _ChatCompletions:
     def ask(self, messages: list[dict[str, Any]], name: str, schema: dict[str, Any],
             key: str) -> Any:
         """POST the messages, return `key` of the JSON object the reply's content holds."""
+        return self.ask_object(messages, name, schema, key)[key]
+
+    def ask_object(self, messages: list[dict[str, Any]], name: str, schema: dict[str, Any],
+                   key: str) -> dict[str, Any]:
+        """POST the messages, return the JSON object the reply's content holds (with `key`)."""
         body: dict[str, Any] = {
             "model": self.model,
             "messages": messages,
@@ -195,7 +246,7 @@ class _ChatCompletions:
                                  f"char {exc.pos}): {content[:120]!r}") from exc
         if not isinstance(parsed, dict) or key not in parsed:
             raise ReplyMalformed(f"the reply content has no '{key}' key: {content[:120]!r}")
-        return parsed[key]
+        return parsed
 
 
 def _error_message(response: httpx.Response) -> str:
@@ -277,12 +328,55 @@ class OpenAIChatRegionMatcher(_ChatCompletions):
         return scores
 
 
+class OpenAIChatController(OpenAIChatRegionMatcher):
+    """The vlm_direct baseline on a real VLM: one decision per request, images attached."""
+
+    def choose(self, spec: Specification, payload: Mapping[str, Any],
+               images: Mapping[str, bytes]) -> dict[str, Any]:
+        """The ActionChosen fields of the model's next decision (the domain checks ids)."""
+        context = {k: payload[k] for k in ("instruction", "observation", "look_views",
+                                           "scan_slot", "step") if k in payload}
+        context["notes"] = payload.get("notes", {}).get("text", "")
+        document = spec.model_dump(mode="json", exclude_none=True)
+        user: list[dict[str, Any]] = [{"type": "text", "text": (
+            f"Specification:\n{json.dumps(document)}\n\nState:\n{json.dumps(context)}")}]
+        for view, image in sorted(images.items()):
+            data = base64.b64encode(image).decode("ascii")
+            user += [{"type": "text", "text": f"LOOK image {view}:"},
+                     {"type": "image_url", "image_url": {"url": f"data:{self.image_type};"
+                                                                f"base64,{data}"}}]
+        reply = self.ask_object([{"role": "system", "content": CONTROLLER_PROMPT},
+                                 {"role": "user", "content": user}], "next_action",
+                                controller_schema(spec), "action")
+        return _decision(reply)
+
+
+def _decision(reply: Mapping[str, Any]) -> dict[str, Any]:
+    """A schema-shaped reply as ActionChosen fields (records back to mappings)."""
+    try:
+        args = dict(reply["args"])
+        statuses = {s["requirement"]: s["conforming"] for s in args.pop("statuses", []) or []}
+        based = {b["requirement"]: b["scan_command_id"] for b in args.pop("based_on", []) or []}
+        parts = {c["requirement"]: c["parts"] for c in args.pop("constituents", []) or []}
+        out = {k: v for k, v in args.items() if v not in (None, [])}
+        if reply["action"] == "FINISH":
+            out.update(statuses=statuses, based_on=based, constituents=parts)
+        return {"action": reply["action"], "args": out, "scope": list(reply.get("scope") or []),
+                "believed_configuration": reply.get("believed_configuration"),
+                "notes": {"text": str(reply.get("notes") or "")},
+                "rationale": str(reply.get("rationale") or "")}
+    except (KeyError, TypeError, AttributeError) as exc:
+        raise ReplyMalformed(f"the decision does not have the schema's shape: {exc}") from exc
+
+
 class VlmModels:
-    """Model-role handlers over a grounder and a region matcher (the `openai` backend)."""
+    """Model-role handlers over a grounder and a region matcher (the `openai` backend), and
+    the vlm_direct baseline's controller when one is configured."""
 
     def __init__(self, grounder: Grounder, matcher: RegionMatcher, blobs: BlobStore,
-                 catalog: Catalog) -> None:
+                 catalog: Catalog, controller: OpenAIChatController | None = None) -> None:
         self.grounder, self.matcher, self.blobs, self.catalog = grounder, matcher, blobs, catalog
+        self.controller = controller
 
     @classmethod
     def from_settings(cls, settings: Settings, blobs: BlobStore, catalog: Catalog) -> VlmModels:
@@ -295,18 +389,35 @@ class VlmModels:
         return cls(OpenAIChatGrounder(url, model, api_key=key, timeout=timeout),
                    OpenAIChatRegionMatcher(url, model, api_key=key, timeout=timeout,
                                            image_type=settings.vlm_image_type),
-                   blobs, catalog)
+                   blobs, catalog,
+                   OpenAIChatController(url, model, api_key=key, timeout=timeout,
+                                        image_type=settings.vlm_image_type))
 
     def close(self) -> None:
         """Close the adapters' HTTP clients."""
-        for adapter in (self.grounder, self.matcher):
+        for adapter in (self.grounder, self.matcher, self.controller):
             close = getattr(adapter, "close", None)
             if close is not None:
                 close()
 
     def handlers(self) -> dict[str, Handler]:
         """Command type -> handler."""
-        return {"GroundInstruction": self.ground, "MatchRegions": self.match}
+        handlers: dict[str, Handler] = {"GroundInstruction": self.ground,
+                                        "MatchRegions": self.match}
+        if self.controller is not None:
+            handlers["ChooseAction"] = self.choose
+        return handlers
+
+    def choose(self, cmd: ClaimedCommand) -> ev.Event:
+        """vlm_direct: the controlling VLM's next action."""
+        assert self.controller is not None
+        p = cmd.payload
+        spec = self.catalog.get(p["specification"]).spec
+        images = {v: self.blobs.get(sha) for v, sha in p["observation"].get("images", {}).items()}
+        started = time.monotonic()
+        fields = self.controller.choose(spec, p, images)
+        return ev.ActionChosen(command_id=cmd.command_id, model=self.controller.model,
+                               backend=BACKEND, duration_s=time.monotonic() - started, **fields)
 
     def ground(self, cmd: ClaimedCommand) -> ev.Event:
         """Ground the instruction to concept ids of S (checked against S by the episode)."""

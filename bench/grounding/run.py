@@ -27,6 +27,8 @@ from pathlib import Path
 from app.benchmark.stats import percent
 from app.domain.scope import expand, ground_by_vocabulary
 from app.domain.spec import SpecIndex
+from app.sim.agent import direct_scope
+from app.world import LEVELS as PAPER_LEVELS
 from app.world import TASK_FAMILIES, TASK_FAMILY_NAMES, load_world, scope_levels
 
 LEVELS = ("face", "feature", "leaf")
@@ -34,19 +36,17 @@ METHODS = ("DSE", "no expansion")
 
 
 def without_expansion(index: SpecIndex, concepts: tuple[str, ...]) -> list[str]:
-    """The ablation: requirements of the proposed concepts and of their direct members."""
-    reached: list[str] = []
-    for cid in concepts:
-        concept = index.concepts[cid]
-        for c in (concept, *(index.concepts[m] for m in concept.includes)):
-            reached += [r for r in c.requirements if r not in reached]
-    return reached
+    """The ablation: requirements of the proposed concepts and of their direct members (the
+    scope the VLM-without-FRAME controller of the full-system experiment works from)."""
+    return direct_scope(index, concepts)
 
 
 def evaluate() -> dict[tuple[str, str, str], list[bool]]:
     """(method, task family, level) -> correctness of every instruction."""
     hits: dict[tuple[str, str, str], list[bool]] = defaultdict(list)
     for w in load_world():
+        if w.entry.level not in PAPER_LEVELS:
+            continue                      # the paper's figure: L1, L2A, L2B (CNC is separate)
         for task in w.entry.tasks:
             grounded = ground_by_vocabulary(task.instruction, w.spec).concepts
             truth = scope_levels(w.index, task.scope)
@@ -91,7 +91,7 @@ def main() -> None:
     parser.add_argument("--png", type=Path, default=Path("bench/grounding/grounding.png"))
     args = parser.parse_args()
     hits = evaluate()
-    world = load_world()
+    world = [w for w in load_world() if w.entry.level in PAPER_LEVELS]
     n = sum(len(w.entry.tasks) for w in world)
     print(f"{len(world)} objects, {n} instructions; correct = the scope contains every "
           "ground-truth face / feature / leaf requirement")

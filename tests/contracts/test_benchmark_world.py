@@ -18,7 +18,7 @@ from app.domain.correspondence import compile_look_set, distinguishes
 from app.domain.scope import expand, ground_by_vocabulary
 from app.domain.spec import SpecIndex, parse_specification
 from app.domain.spec.model import UPPER_LIMIT_CHARACTERISTICS
-from app.world import LEVELS, TASK_FAMILIES, Workpiece, load_world, scope_levels
+from app.world import CNC_LEVEL, LEVELS, TASK_FAMILIES, Workpiece, load_world, scope_levels
 
 WORLD = load_world()
 NAMES = [w.name for w in WORLD]
@@ -26,24 +26,54 @@ NAMES = [w.name for w in WORLD]
 # upper limit) for a correct measurement to be a robust PASS in the simulated cell.
 PASS_MARGIN = 0.4
 FAMILY_CONFIGURATIONS = {"cube": 5, "stepped_block": 5, "cylinder": 2, "bracket": 2}
+# The CNC tier: each part borrows the presentation model of one paper family.
+CNC_PARTS = {"cnc-manifold": "cube", "cnc-flange": "cylinder"}
 
 
 def piece(name: str) -> Workpiece:
     return next(w for w in WORLD if w.name == name)
 
 
+def presentation_family(w: Workpiece) -> str:
+    """The paper family whose presentation model the object uses (its own, or a CNC part's)."""
+    return CNC_PARTS[w.name] if w.entry.family == "cnc" else w.entry.family
+
+
 def test_the_world_has_four_families_at_three_levels() -> None:
-    cells = Counter((w.entry.family, w.entry.level) for w in WORLD)
+    paper = [w for w in WORLD if w.entry.level in LEVELS]
+    assert len(paper) == 12
+    cells = Counter((w.entry.family, w.entry.level) for w in paper)
     assert set(cells) == {(f, lv) for f in FAMILY_CONFIGURATIONS for lv in LEVELS}
     assert set(cells.values()) == {1}
     assert sum(len(w.entry.configurations) * 3 for w in WORLD if w.entry.tier == "L1") == 42
     assert sum(len(w.entry.configurations) * 3 for w in WORLD if w.entry.tier == "L2") == 84
 
 
+def test_the_cnc_tier_holds_the_two_mixed_feature_parts_last() -> None:
+    cnc = [w for w in WORLD if w.entry.tier == CNC_LEVEL]
+    assert {w.name for w in cnc} == set(CNC_PARTS)
+    assert all(w.entry.family == "cnc" and w.entry.level == CNC_LEVEL for w in cnc)
+    assert WORLD[-len(cnc):] == cnc, "the CNC tier comes after the paper objects"
+    assert sum(len(w.entry.configurations) * 3 for w in cnc) == 21
+    for w in cnc:
+        types = {f.type for f in w.spec.features}
+        assert {"hole", "counterbore", "groove"} <= types, w.name
+        assert "step" in types or any(r.characteristic == "defect_depth"
+                                      for r in w.spec.requirements), w.name
+        kinds = Counter(c.kind for c in w.spec.concepts)
+        assert kinds["group"] >= 3 and kinds["function"] >= 2, w.name
+        assert {r.characteristic for r in w.spec.requirements} >= {"spacing", "consistency"}
+        inspected = {r.region for r in w.spec.requirements if r.region}
+        assert len(inspected) >= 2, w.name
+        spanning = [t.id for t in w.entry.tasks
+                    if len(scope_levels(w.index, t.scope)[0]) >= 2]
+        assert len(spanning) >= 2, (w.name, spanning)
+
+
 @pytest.mark.parametrize("name", NAMES)
 def test_documents_validate_and_agree(name: str) -> None:
     w = piece(name)
-    assert w.spec.family == w.entry.family
+    assert w.spec.family == presentation_family(w)
     assert w.spec.id == w.entry.specification
     assert w.specimen.specification == w.spec.id
     assert set(w.reference) == {r.id for r in w.spec.requirements}
@@ -53,7 +83,7 @@ def test_documents_validate_and_agree(name: str) -> None:
 def test_presentation_model_of_the_family(name: str) -> None:
     w = piece(name)
     ix = w.index
-    wanted = FAMILY_CONFIGURATIONS[w.entry.family]
+    wanted = FAMILY_CONFIGURATIONS[presentation_family(w)]
     assert len(ix.configurations) >= wanted
     chosen = w.entry.configurations
     assert len(chosen) == wanted and len(set(chosen)) == wanted

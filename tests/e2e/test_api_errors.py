@@ -90,9 +90,22 @@ def test_malformed_work_orders_name_the_field_and_store_nothing(api: Client) -> 
     assert_problem(api.post("/v1/work-orders", json=order("f" * 64)), 422, "specification")
     assert_problem(api.post("/v1/work-orders", json=order(rev, budgets={"look_rounds": 0})),
                    422, "budgets.look_rounds")
+    assert_problem(api.post("/v1/work-orders", json=order(rev, method="guess")), 422, "method")
     assert_problem(api.post("/v1/work-orders", content=b"[1,2",
                             headers={"content-type": "application/json"}), 422)
     assert head(api) == before
+
+
+def test_a_work_order_names_the_method_its_episode_runs(api: Client) -> None:
+    rev = register(api)
+    r = api.post("/v1/work-orders", json=order(rev, method="exhaustive"))
+    assert r.status_code == 201, r.text
+    events = api.get(f"{r.json()['episode_url']}/events").json()
+    accepted = next(e for e in events if e["type"] == "WorkOrderAccepted")
+    assert accepted["payload"]["method"] == "exhaustive"
+    r = api.post("/v1/work-orders", json=order(rev, order_id="WO-10"))
+    events = api.get(f"{r.json()['episode_url']}/events").json()
+    assert events[0]["payload"]["method"] == "frame"
 
 
 def test_same_order_twice_is_one_episode_and_a_changed_reuse_conflicts(api: Client) -> None:

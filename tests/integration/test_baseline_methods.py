@@ -91,13 +91,13 @@ def test_vlm_direct_runs_without_any_gate_and_releases_its_own_verdict(
 
 def test_an_ungated_reorientation_that_did_nothing_is_believed_and_the_wrong_face_scanned(
         cell: InProcessCell) -> None:
-    """The VLA reports success but the part did not move: FRAME's LOOK gate catches it, the
-    direct controller scans whatever is up and still releases a verdict."""
+    """The VLA reports success but the part did not move: FRAME's LOOK gate catches it; a
+    direct controller that believes the VLA scans whatever is up and still releases a verdict."""
     w = WORLD["block-l1"]
     passing, _ = w.pair("T2b")              # A-FLAT on face_A; D-up does not expose it
     faults = {"reorient_outcomes": ("noop",)}
     state, events = run(cell, "vd-noop", w, "T2b", passing, "D-up.E-left", "vlm_direct",
-                        **faults)
+                        agent_skip_look_rate=1.0, **faults)
     scans = of(events, ev.ScanAcquired)
     assert scans[0].region == "face_A"
     assert scans[0].provenance["sim_physical_region"] != "face_A"

@@ -28,7 +28,7 @@ def create_work_order(body: WorkOrderCreate, response: Response,
     order = WorkOrderAccepted(
         episode_id=episode_id, order_id=body.order_id, specification=body.specification,
         specification_id=spec.id, instruction=body.instruction, part_serial=body.part_serial,
-        cell=body.cell, budgets=body.budgets)
+        cell=body.cell, budgets=body.budgets, method=body.method)
     _, created = container.service.accept(order)
     if not created:
         response.status_code = 200
