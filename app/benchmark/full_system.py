@@ -17,6 +17,7 @@ outcome, score, time, ground truth), `risk.json`, `full_system.png` and `report.
 
 from __future__ import annotations
 
+import gzip
 import hashlib
 import json
 import multiprocessing as mp
@@ -241,14 +242,21 @@ def main(path: Path, folder: Path, workers: int, command: str,
     echo(f"results in {folder}")
 
 
+def _text(folder: Path, name: str) -> str:
+    """A results file, plain or gzipped (as committed)."""
+    plain = folder / name
+    if plain.exists():
+        return plain.read_text(encoding="utf-8")
+    return gzip.decompress((folder / f"{name}.gz").read_bytes()).decode("utf-8")
+
+
 def write_report(folder: Path, path: Path) -> str:
     """(Re)write the figure and report.md of a results folder from its records and risk."""
     from app.benchmark.report import figure, markdown
 
     manifest = load_manifest(path)
-    records = [json.loads(line) for line in
-               (folder / "records.jsonl").read_text(encoding="utf-8").splitlines()]
-    risk = json.loads((folder / "risk.json").read_text(encoding="utf-8"))
+    records = [json.loads(line) for line in _text(folder, "records.jsonl").splitlines()]
+    risk = json.loads(_text(folder, "risk.json"))
     run = json.loads((folder / "run.json").read_text(encoding="utf-8"))
     figure(records, tuple(manifest.methods), folder / "full_system.png")
     text = markdown(records, manifest, path, risk, run["command"], run["wall_s"],

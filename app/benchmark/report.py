@@ -33,6 +33,8 @@ def paired_success(records: Sequence[Mapping[str, Any]], methods: Iterable[str]
     """method -> tier (and 'all') -> (successful pairs, pairs)."""
     table: dict[str, dict[str, list[int]]] = {m: defaultdict(lambda: [0, 0]) for m in methods}
     for (_, method), p in pairs(records).items():
+        if method not in table or "pass" not in p or "fail" not in p:
+            continue
         ok = int(p["pass"]["success"] and p["fail"]["success"])
         for key in (p["tier"], "all"):
             table[method][key][0] += ok
@@ -62,7 +64,7 @@ def outcomes(records: Sequence[Mapping[str, Any]], methods: Iterable[str], spec:
     cats = PASS_CATEGORIES if spec == "pass" else FAIL_CATEGORIES
     table = {m: dict.fromkeys(cats, 0) for m in methods}
     for r in records:
-        if r["spec"] == spec:
+        if r["spec"] == spec and r["method"] in table:
             table[r["method"]][r["category"]] += 1
     return table
 
@@ -199,15 +201,16 @@ def markdown(records: Sequence[Mapping[str, Any]], manifest: Any, manifest_path:
 
 
 def _term(t: Mapping[str, Any], units: str | None = None) -> str:
-    """`k/N = p (UCB u)` of a proportion, or of a max term's argmax unit."""
-    if units is not None:
-        arg = t.get("argmax_upper") or t.get("argmax")
-        if arg is None:
-            return "–"
-        p = t[units][arg]
-        return (f"max {_fmt(t['estimate'])} (UCB {_fmt(t['upper95'])} at `{arg}`: "
-                f"{p['count']}/{p['trials']})")
-    return f"{t['count']}/{t['trials']} = {_fmt(t['estimate'])} (UCB {_fmt(t['upper95'])})"
+    """`k/N = p (UCB u)` of a proportion; of a max term, the unit with the largest estimate and
+    the unit with the largest upper bound (they differ when counts are small)."""
+    if units is None:
+        return f"{t['count']}/{t['trials']} = {_fmt(t['estimate'])} (UCB {_fmt(t['upper95'])})"
+    best, widest = t.get("argmax"), t.get("argmax_upper")
+    if best is None or widest is None:
+        return "–"
+    b, w = t[units][best], t[units][widest]
+    return (f"{_fmt(t['estimate'])} at `{best}` ({b['count']}/{b['trials']}); UCB "
+            f"{_fmt(t['upper95'])} at `{widest}` ({w['count']}/{w['trials']})")
 
 
 def _risk_table(risk: Mapping[str, Any], methods: tuple[str, ...]) -> str:
