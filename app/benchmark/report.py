@@ -90,7 +90,7 @@ def figure(records: Sequence[Mapping[str, Any]], methods: tuple[str, ...], path:
     colors = {"frame": "#1f77b4", "exhaustive": "#ff7f0e", "vlm_direct": "#2ca02c",
               "manual": "#7f7f7f"}
     ps, times = paired_success(records, methods), mean_times(records, methods)
-    fig, axes = plt.subplots(2, 2, figsize=(11, 8))
+    fig, axes = plt.subplots(2, 2, figsize=(11, 9))
     ax = axes[0][0]
     tiers = [t for t in TIERS if any(t in ps[m] for m in methods)]
     width = 0.8 / len(methods)
@@ -111,7 +111,7 @@ def figure(records: Sequence[Mapping[str, Any]], methods: tuple[str, ...], path:
     ax.set_ylabel("paired success, % (Wilson 95 %)")
     ax.set_ylim(0, 105)
     ax.set_title("(a) paired end-to-end success")
-    ax.legend(fontsize=8, loc="lower left")
+    ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.08), ncol=3)
     ax = axes[0][1]
     shown = (*methods, "manual")
     ax.bar([METHOD_NAMES[m] for m in shown], [times[m]["all"] for m in shown],
@@ -135,7 +135,7 @@ def figure(records: Sequence[Mapping[str, Any]], methods: tuple[str, ...], path:
         ax.set_ylabel("% of episodes")
         ax.set_title(f"{title} terminal outcomes")
         ax.tick_params(axis="x", labelrotation=15, labelsize=8)
-        ax.legend(fontsize=7, loc="lower right")
+        ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.22), ncol=4)
     fig.tight_layout()
     fig.savefig(path, dpi=130)
     plt.close(fig)
