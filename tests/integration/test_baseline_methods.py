@@ -147,3 +147,20 @@ def test_invalid_controller_output_is_rejected_and_retried(cell: InProcessCell) 
     state = fold([*ep.events, bad, *d.events])
     assert state.model_retries_used["controller"] == 1
     assert stream_of(eid)
+
+
+@pytest.mark.parametrize("method", ["exhaustive", "vlm_direct"])
+def test_a_baseline_episode_replays_without_divergence(cell: InProcessCell,
+                                                       method: ev.Method) -> None:
+    """The auditor's replay re-derives a baseline's decisions as it does FRAME's."""
+    from app.domain.episode.replay import replay
+
+    w = WORLD["block-l2a"]
+    passing, _ = w.pair("T4a")
+    state, events = run(cell, f"{method}-replay", w, "T4a", passing, "C-up.B-left", method,
+                        vla_noop_rate=0.3)
+    assert state.closed
+    svc = cell.container.service
+    report = replay(svc.context(state.order.specification), events, svc.load_scans)
+    assert report.divergences == ()
+    assert report.decisions_checked > 10 and report.state.outcome == state.outcome
