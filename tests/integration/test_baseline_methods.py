@@ -147,6 +147,14 @@ def test_invalid_controller_output_is_rejected_and_retried(cell: InProcessCell) 
     state = fold([*ep.events, bad, *d.events])
     assert state.model_retries_used["controller"] == 1
     assert stream_of(eid)
+    for args, names in (({"verdict": "PASS", "statuses": ["A-FLAT"]}, "args.statuses"),
+                        ({"verdict": "PASS", "statuses": {"A-FLAT": "yes"}}, "true or false"),
+                        ({"verdict": "PASS", "based_on": {"Z-9": None}}, "Z-9")):
+        finish = ev.ActionChosen(command_id=cid, model="m", action="FINISH", args=args)
+        d = decide(ctx, ep.state, finish)
+        (rejected,) = [e for e in d.events if isinstance(e, ev.ModelOutputRejected)]
+        assert names in rejected.reason
+        assert not [e for e in d.events if isinstance(e, ev.DirectVerdictReleased)]
 
 
 @pytest.mark.parametrize("method", ["exhaustive", "vlm_direct"])

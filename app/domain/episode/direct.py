@@ -57,11 +57,23 @@ def start(b: Steps) -> None:
 
 
 def _invalid(b: Steps, e: ev.ActionChosen) -> str | None:
-    """Why an action cannot be executed (identifiers S does not declare), or None."""
+    """Why an action cannot be executed (a malformed argument, or identifiers S does not
+    declare), or None."""
     ix, a = b.ix, e.args
     unknown = [r for r in e.scope if r not in ix.requirements]
     if e.action not in ACTIONS:
         return f"unknown action '{e.action}'"
+    shapes = {"requirements": list, "statuses": dict, "based_on": dict, "constituents": dict}
+    for name, kind in shapes.items():
+        if name in a and not isinstance(a[name], kind):
+            return f"args.{name} must be a {kind.__name__}, not {type(a[name]).__name__}"
+    if any(not isinstance(v, bool) for v in a.get("statuses", {}).values()):
+        return "args.statuses must map requirement ids to true or false"
+    if any(not isinstance(v, list) for v in a.get("constituents", {}).values()):
+        return "args.constituents must map requirement ids to lists of ids"
+    unknown += [r for r in (*a.get("based_on", {}), *a.get("constituents", {}),
+                            *(q for v in a.get("constituents", {}).values() for q in v))
+                if r not in ix.requirements]
     if e.action == "REORIENT" and a.get("skill") not in ix.skills:
         return f"unknown skill {a.get('skill')!r}"
     if e.action == "SCAN":
