@@ -85,6 +85,11 @@ def build_report(
             relations[e.requirement] = e
         elif isinstance(e, ev.VerdictAuthorized):
             verdict = e
+        elif isinstance(e, ev.DirectVerdictReleased):       # vlm_direct: the VLM's own verdict
+            verdict = ev.VerdictAuthorized(
+                verdict=e.verdict, rule="released by the controlling VLM (no evaluator)",
+                nonconforming=[r for r, ok in e.statuses.items() if not ok],
+                authorized_by=e.model or "vlm")
     statuses = {s["requirement"]: s for s in state.statuses}
     requirements = []
     for rid in state.reported:

@@ -85,6 +85,12 @@ def test_vlm_direct_runs_without_any_gate_and_releases_its_own_verdict(
     released = of(events, ev.DirectVerdictReleased)
     assert len(released) == 1 and released[0].verdict == state.outcome == "PASS"
     assert state.sorted_to == "pass" and state.closed
+    from app.domain.report import build_report
+    report = build_report(cell.container.service.context(state.order.specification).index,
+                          events)
+    assert report["method"] == "vlm_direct"
+    assert report["verdict"]["authorized_by"] == released[0].model
+    assert [r["status"] for r in report["requirements"]] == ["CONFORMING"] * len(state.scope)
     state, _ = run(cell, "vd-fail", w, "T2b", failing, "D-up.E-left", "vlm_direct")
     assert state.outcome == "NO-PASS"
 
