@@ -151,10 +151,10 @@ def write(doc: dict[str, Any], path: Path) -> None:
 
 DEFAULT = {"name": "default", "repeats": 2, "seed_base": 50000,
            "description": "every world object (L1, L2A, L2B, CNC) x its 10 tasks x 2 "
-                          "placements (configuration and seed): ~15 min on 2 cores"}
+                          "placements (configuration and seed): about 17-21 min on 2 cores"}
 EXTENDED = {"name": "extended", "repeats": 8, "seed_base": 50000,
             "description": "every world object x its 10 tasks x 8 placements: 1,120 units, "
-                           "over 1,000 FAIL-spec episodes per method; ~1 h on 2 cores"}
+                           "over 1,000 FAIL-spec episodes per method; about 75 min on 2 cores"}
 QUICK = {"name": "quick", "repeats": 1, "seed_base": 5000,
          "objects": ["block-l1", "cylinder-l2a", "cnc-manifold"],
          "tasks": ["T1a", "T3a", "T5a"],

@@ -3,7 +3,7 @@ schema: frame-manifest/1
 name: default
 version: 1
 description: 'every world object (L1, L2A, L2B, CNC) x its 10 tasks x 2 placements (configuration and
-  seed): ~15 min on 2 cores'
+  seed): about 17-21 min on 2 cores'
 methods:
 - frame
 - exhaustive

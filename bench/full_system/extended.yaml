@@ -3,7 +3,7 @@ schema: frame-manifest/1
 name: extended
 version: 1
 description: 'every world object x its 10 tasks x 8 placements: 1,120 units, over 1,000 FAIL-spec episodes
-  per method; ~1 h on 2 cores'
+  per method; about 75 min on 2 cores'
 methods:
 - frame
 - exhaustive
