@@ -8,7 +8,7 @@ under the specification it ran with, the regions each requirement depends on and
 profiler really saw on every scan) is recorded in the ledger next to it, then the episode is
 scored and the false-accept risk decomposed by `app.domain.risk`, the same code `GET /v1/risk`
 runs. Units are processed in (object, placement) groups on a pool of processes, each with its own
-SQLite ledger; a group's height maps are discarded once it is scored (they are reproducible from
+SQLite ledger; a unit's height maps are discarded once it is scored (they are reproducible from
 the manifest) so that the run's disk use stays bounded.
 
 The results folder gets `records.jsonl` (one line per episode: unit, method, specification kind,
@@ -120,7 +120,7 @@ def _run_job(job: Job) -> list[dict[str, Any]]:
                         "_facts": facts, "_gt": gt,
                         "wall_s": round(time.perf_counter() - t0, 3),
                     })
-            # the group's scans are reproducible from the manifest: keep the disk bounded
+            # a unit's scans are reproducible from the manifest: keep the disk bounded
             blobs = cell.container.settings.resolved_blob_dir
             shutil.rmtree(blobs, ignore_errors=True)
             blobs.mkdir(parents=True, exist_ok=True)
