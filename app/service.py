@@ -94,9 +94,7 @@ class EpisodeService:
 
     def load_scans(self, event: ev.ScanAcquired) -> list[HeightMap]:
         """The height maps of one acquisition: forward sweep, then the reverse one if any."""
-        names = [event.scan_sha256] + ([event.reverse_scan_sha256]
-                                       if event.reverse_scan_sha256 else [])
-        return [self.load_scan(n) for n in names]
+        return [self.load_scan(n) for n in event.sweeps]
 
     def read(self, episode_id: str) -> Episode:
         """Read and fold an episode."""

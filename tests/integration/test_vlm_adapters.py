@@ -46,17 +46,6 @@ MODEL = "fake-vlm"
 
 
 @pytest.fixture
-def spec() -> Specification:
-    return cube_spec()
-
-
-@pytest.fixture
-def fake(spec: Specification) -> Iterator[FakeChatServer]:
-    with fake_chat_server(concept_ids=[c.id for c in spec.concepts]) as server:
-        yield server
-
-
-@pytest.fixture
 def client() -> Iterator[httpx.Client]:
     with httpx.Client() as c:
         yield c

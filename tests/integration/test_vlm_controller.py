@@ -26,8 +26,7 @@ from app.workers.vlm import (
     VlmModels,
     controller_schema,
 )
-from tests.factories import cube_spec
-from tests.vlm_fake import FakeChatServer, Reply, data_url_images, fake_chat_server
+from tests.vlm_fake import FakeChatServer, Reply, data_url_images
 
 MODEL = "fake-vlm"
 
@@ -38,17 +37,6 @@ def decision(action: str, **args: Any) -> dict[str, Any]:
     return {"action": action, "args": base | args, "scope": ["A-FLAT"],
             "believed_configuration": None, "notes": "plan: look, then finish",
             "rationale": "test"}
-
-
-@pytest.fixture
-def spec() -> Specification:
-    return cube_spec()
-
-
-@pytest.fixture
-def fake(spec: Specification) -> Iterator[FakeChatServer]:
-    with fake_chat_server(concept_ids=[c.id for c in spec.concepts]) as server:
-        yield server
 
 
 @pytest.fixture

@@ -139,7 +139,7 @@ def _on_matched(b: Steps, e: ev.RegionsMatched, payload: dict, scan: object) -> 
 
 def _on_scan(b: Steps, e: ev.ScanAcquired, payload: dict,
              scans: Sequence[HeightMap]) -> None:
-    expected = 1 + (e.reverse_scan_sha256 is not None)
+    expected = len(e.sweeps)
     if len(scans) != expected:
         raise MissingScan(f"ScanAcquired {e.command_id} needs {expected} height map(s), "
                           f"got {len(scans)}")
@@ -159,15 +159,7 @@ def _on_sorted(b: Steps, e: ev.PartSorted, payload: dict, scan: object) -> None:
 def _on_failed(b: Steps, e: ev.ActionFailed, payload: dict, scan: object) -> None:
     s = b.state
     if e.action == "Sort":
-        if s.sort_attempts < s.budgets.sort_attempts:
-            b.sort(s.outcome or "UNRESOLVED")
-        else:
-            b.emit(
-                ev.EpisodeClosed(
-                    outcome=s.outcome or "UNRESOLVED",  # type: ignore[arg-type]
-                    sorted_to=None,
-                )
-            )
+        b.sort_failed()
     elif s.outcome is not None:
         return
     elif e.action in ("Look", "MatchRegions"):

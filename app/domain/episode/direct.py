@@ -155,7 +155,7 @@ def _scan(b: Steps, e: ev.ActionChosen) -> None:
 
 def _on_scan(b: Steps, e: ev.ScanAcquired, payload: dict, scans: Sequence[HeightMap]) -> None:
     region = payload["region"]
-    keys = (e.scan_sha256,) + ((e.reverse_scan_sha256,) if e.reverse_scan_sha256 else ())
+    keys = e.sweeps
     plan_sync = bool(payload["plan"].get("pose_sync", True))
     result = measure_scan(b.ix, scans, region, payload["requirements"], pose_sync=plan_sync,
                           scan_keys=keys)
@@ -188,11 +188,7 @@ def _on_reoriented(b: Steps, e: ev.Event, payload: dict, scans: object) -> None:
 def _on_failed(b: Steps, e: ev.ActionFailed, payload: dict, scans: object) -> None:
     s = b.state
     if e.action == "Sort":
-        if s.sort_attempts < s.budgets.sort_attempts:
-            b.sort(s.outcome or "UNRESOLVED")
-        else:
-            b.emit(ev.EpisodeClosed(outcome=s.outcome or "UNRESOLVED",  # type: ignore[arg-type]
-                                    sorted_to=None))
+        b.sort_failed()
         return
     if s.outcome is not None:
         return

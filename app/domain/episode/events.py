@@ -92,6 +92,12 @@ class ScanAcquired(_Outcome):
     shape: tuple[int, int]
     reverse_scan_sha256: str | None = None     # the reverse sweep of a two-direction plan
 
+    @property
+    def sweeps(self) -> tuple[str, ...]:
+        """The blob names of the acquisition: the forward sweep, then the reverse one if any."""
+        rev = self.reverse_scan_sha256
+        return (self.scan_sha256,) + ((rev,) if rev else ())
+
 
 class ReorientCompleted(_Outcome):
     skill: str

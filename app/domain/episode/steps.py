@@ -121,6 +121,15 @@ class Steps:
             {"action": "SORT", "reason": f"outcome {outcome} authorized"},
         )
 
+    def sort_failed(self) -> None:
+        """SORT failed: try again within the budget, else close without a bin."""
+        s = self.state
+        if s.sort_attempts < s.budgets.sort_attempts:
+            self.sort(s.outcome or "UNRESOLVED")
+        else:
+            self.emit(ev.EpisodeClosed(outcome=s.outcome or "UNRESOLVED",  # type: ignore[arg-type]
+                                       sorted_to=None))
+
     def start_looks(self, reason: str) -> None:
         """Start a round of the compiled LOOK set, within the LOOK budget."""
         s = self.state
@@ -312,7 +321,7 @@ class Steps:
         region = payload["region"]
         todo = [r for r in payload["requirements"] if r not in s.evidence]
         plan = plan_from_dict(payload["plan"])
-        keys = (e.scan_sha256,) + ((e.reverse_scan_sha256,) if e.reverse_scan_sha256 else ())
+        keys = e.sweeps
         result = measure_scan(self.ix, scans, region, todo, pose_sync=plan.pose_sync,
                               scan_keys=keys)
         for m in result.measurements:
