@@ -14,6 +14,12 @@ $(STAMP): pyproject.toml
 	  (apt-get update -qq && apt-get install -y -qq libusb-1.0-0 >/dev/null) || \
 	  (sudo apt-get update -qq && sudo apt-get install -y -qq libusb-1.0-0 >/dev/null); \
 	fi
+	@# The dashboard's browser tests drive Debian's Chromium (Playwright never downloads one).
+	@if [ ! -x /usr/bin/chromium ]; then \
+	  echo "installing chromium (dashboard tests)"; \
+	  (apt-get update -qq && apt-get install -y -qq chromium >/dev/null) || \
+	  (sudo apt-get update -qq && sudo apt-get install -y -qq chromium >/dev/null); \
+	fi
 	@test -x $(BIN)/python || $(PY) -m venv $(VENV)
 	$(BIN)/python -m pip install -q --upgrade pip
 	$(BIN)/python -m pip install -q -e '.[test]'

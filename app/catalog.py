@@ -32,13 +32,17 @@ class Catalog:
         self.ledger = ledger
         self._cache: dict[str, StoredSpecification] = {}
 
-    def register(self, document: Mapping[str, Any]) -> tuple[StoredSpecification, bool]:
-        """Validate and store a document; returns (stored, created). Same content, same revision."""
+    def register(self, document: Mapping[str, Any], registered_by: str | None = None
+                 ) -> tuple[StoredSpecification, bool]:
+        """Validate and store a document; returns (stored, created). Same content, same revision.
+
+        `registered_by` is the acting key id; a repeat keeps the first registration's."""
         spec = parse_specification(document)
         rev = revision(spec)
         event = NewEvent("SpecificationRegistered", {
             "id": spec.id, "title": spec.title, "family": spec.family, "revision": rev,
             "document": spec.model_dump(mode="json", by_alias=True),
+            "registered_by": registered_by,
         }, idempotency_key=f"spec:{rev}")
         result = self.ledger.append(SPEC_STREAM_PREFIX + rev, 0, [event])
         stored = StoredSpecification(spec, rev, result.events[0].position)

@@ -20,6 +20,8 @@ cli.add_typer(ledger_cli, name="ledger")
 cli.add_typer(sim_cli, name="sim")
 bench_cli = typer.Typer(no_args_is_help=True, help="The paper's experiments.")
 cli.add_typer(bench_cli, name="bench")
+keys_cli = typer.Typer(no_args_is_help=True, help="API keys (run on the ledger's host).")
+cli.add_typer(keys_cli, name="keys")
 
 REPO_SPECS = Path(__file__).resolve().parent.parent / "specs"
 DataDir = Annotated[Path | None, typer.Option(help="data folder (default $FRAME_DATA_DIR or "
@@ -241,6 +243,58 @@ def demo(data_dir: DataDir = None,
                     instruction=instruction, configuration=configuration, seed=seed,
                     timeout=timeout, order_id=f"demo-{stamp}", echo=typer.echo)
     raise typer.Exit(code)
+
+
+@keys_cli.command("create")
+def keys_create(
+        role: Annotated[list[str], typer.Option(help="mes | engineer | reviewer | admin; repeat "
+                                                     "for several")],
+        label: Annotated[str, typer.Option(help="who or what holds the key")],
+        data_dir: DataDir = None, database_url: DbUrl = None) -> None:
+    """Issue a key (the first admin key is made this way) and print its token once."""
+    from app.access import LOCAL_OPERATOR, AccessService, KeyInvalid
+
+    container = bootstrap(_settings(data_dir, database_url))
+    try:
+        key, token = AccessService(container.ledger).issue(role, label, LOCAL_OPERATOR)
+    except KeyInvalid as exc:
+        raise typer.BadParameter(str(exc)) from None
+    finally:
+        container.close()
+    typer.echo(f"key {key.key_id} roles {','.join(key.roles)} label {key.label!r}")
+    typer.echo(token)
+
+
+@keys_cli.command("list")
+def keys_list(data_dir: DataDir = None, database_url: DbUrl = None) -> None:
+    """Every key ever issued (never their secrets)."""
+    from app.access import AccessService
+
+    container = bootstrap(_settings(data_dir, database_url))
+    try:
+        for k in AccessService(container.ledger).list():
+            state = ("active" if k.active else
+                     f"revoked {k.revoked_at:%Y-%m-%d %H:%M} by {k.revoked_by}")
+            typer.echo(f"{k.key_id}  {','.join(k.roles):28s} {k.label!r}  issued "
+                       f"{k.issued_at:%Y-%m-%d %H:%M} by {k.issued_by}  {state}")
+    finally:
+        container.close()
+
+
+@keys_cli.command("revoke")
+def keys_revoke(key_id: str, data_dir: DataDir = None, database_url: DbUrl = None) -> None:
+    """Revoke a key; it stops working at once."""
+    from app.access import LOCAL_OPERATOR, AccessService, KeyNotFound
+
+    container = bootstrap(_settings(data_dir, database_url))
+    try:
+        AccessService(container.ledger).revoke(key_id, LOCAL_OPERATOR)
+    except KeyNotFound:
+        typer.echo(f"no key {key_id!r}", err=True)
+        raise typer.Exit(1) from None
+    finally:
+        container.close()
+    typer.echo(f"revoked {key_id}")
 
 
 @bench_cli.command("full-system")

@@ -11,6 +11,8 @@ from typing import Any
 import httpx
 import yaml
 
+from app.access import AccessService
+from app.ledger import Ledger
 from app.processes import service_env, start_api, start_worker, stop
 from app.sim.world import SimWorld, new_part
 
@@ -34,12 +36,18 @@ def run_demo(data_dir: Path, specs: Path, *, specimen: str, fail_spec: bool, ins
         new_part(serial, yaml.safe_load(spec_text), part_doc, configuration, seed))
     echo(f"data folder {data_dir} (SQLite ledger); part {serial} placed in {configuration}")
     env = service_env(data_dir)
+    ledger = Ledger(f"sqlite:///{(data_dir / 'ledger.sqlite').resolve()}")
+    try:    # the demo acts as the MES and as the engineer who uploads the specification
+        token = AccessService(ledger).issue(["mes", "engineer"], "frame demo", "frame-demo")[1]
+    finally:
+        ledger.dispose()
     logs = data_dir / "logs"
     api, base = start_api(env, logs / "api.log")
     workers = [start_worker(role, env, logs / f"worker-{role}.log")
                for role in ("robot", "profiler", "model")]
     try:
-        with httpx.Client(base_url=base, timeout=30) as http:
+        with httpx.Client(base_url=base, timeout=30,
+                          headers={"authorization": f"Bearer {token}"}) as http:
             r = http.post("/v1/specifications", content=spec_text,
                           headers={"content-type": "application/yaml"})
             r.raise_for_status()

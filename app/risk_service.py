@@ -93,11 +93,14 @@ class RiskService:
             raise EpisodeNotFound(episode_id)
         return recorded
 
-    def record(self, episode_id: str, gt: GroundTruth) -> tuple[RecordedGroundTruth, bool]:
-        """Store an episode's ground truth once; returns (stored, created)."""
+    def record(self, episode_id: str, gt: GroundTruth, recorded_by: str | None = None
+               ) -> tuple[RecordedGroundTruth, bool]:
+        """Store an episode's ground truth once; returns (stored, created). `recorded_by` is the
+        acting key id."""
         self._check_against_spec(self._episode(episode_id), gt)
         event = NewEvent(GROUND_TRUTH_EVENT,
-                         {"episode_id": episode_id, "ground_truth": gt.as_document()},
+                         {"episode_id": episode_id, "ground_truth": gt.as_document(),
+                          "recorded_by": recorded_by},
                          idempotency_key=f"ground-truth:{episode_id}")
         try:
             result = self.ledger.append(ground_truth_stream(episode_id), 0, [event])

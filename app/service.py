@@ -111,7 +111,9 @@ class EpisodeService:
         first = result.events[0]
         if result.already_appended or first.type != "WorkOrderAccepted":
             stored = ev.from_payload(first.type, first.schema_version, first.payload)
-            if stored != order:
+            if not isinstance(stored, ev.WorkOrderAccepted) or (
+                    stored.model_copy(update={"accepted_by": None})
+                    != order.model_copy(update={"accepted_by": None})):
                 raise WorkOrderConflict(
                     f"order '{order.order_id}' was already accepted with different content")
             return order.episode_id, False

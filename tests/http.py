@@ -10,14 +10,17 @@ from contextlib import contextmanager
 import httpx
 import uvicorn
 
+from app.access import LOCAL_OPERATOR, ROLES, AccessService
 from app.api.app import create_app
 from app.bootstrap import Container
 from app.processes import free_port
 
 
 @contextmanager
-def serve_in_thread(container: Container) -> Iterator[httpx.Client]:
-    """Serve the API over real HTTP; yields a client bound to it."""
+def serve_in_thread(container: Container, roles: tuple[str, ...] = ROLES
+                    ) -> Iterator[httpx.Client]:
+    """Serve the API over real HTTP; yields a client bound to it, carrying a key with `roles`
+    (every role unless told otherwise)."""
     port = free_port()
     server = uvicorn.Server(uvicorn.Config(create_app(container), host="127.0.0.1", port=port,
                                            log_level="warning", lifespan="off"))
@@ -29,8 +32,15 @@ def serve_in_thread(container: Container) -> Iterator[httpx.Client]:
             raise RuntimeError("uvicorn did not start")
         time.sleep(0.02)
     try:
-        with httpx.Client(base_url=f"http://127.0.0.1:{port}", timeout=30) as client:
+        headers = {"authorization": f"Bearer {issue_key(container, roles)}"} if roles else {}
+        with httpx.Client(base_url=f"http://127.0.0.1:{port}", timeout=30,
+                          headers=headers) as client:
             yield client
     finally:
         server.should_exit = True
         thread.join(10)
+
+
+def issue_key(container: Container, roles: tuple[str, ...] = ROLES, label: str = "test") -> str:
+    """A fresh API key's token, issued straight into the container's ledger."""
+    return AccessService(container.ledger).issue(roles, label, LOCAL_OPERATOR)[1]

@@ -5,7 +5,18 @@ from __future__ import annotations
 from fastapi import FastAPI
 
 from app.api import problems
-from app.api.routes import episodes, risk, specifications, work_orders
+from app.api.routes import (
+    dashboard,
+    episodes,
+    keys,
+    operations,
+    qif,
+    reports,
+    reviews,
+    risk,
+    specifications,
+    work_orders,
+)
 from app.bootstrap import Container, bootstrap
 
 
@@ -15,10 +26,9 @@ def create_app(container: Container | None = None) -> FastAPI:
                   description="Task-specified active metrological inspection.")
     app.state.container = container or bootstrap()
     problems.install(app)
-    app.include_router(specifications.router)
-    app.include_router(work_orders.router)
-    app.include_router(episodes.router)
-    app.include_router(risk.router)
+    for module in (specifications, work_orders, episodes, reports, qif, reviews, risk, keys,
+                   operations, dashboard):
+        app.include_router(module.router)
 
     @app.get("/healthz", tags=["operations"])
     def healthz() -> dict[str, str]:

@@ -22,10 +22,11 @@ class Problem(Exception):
     """An error to be answered as a problem-details document."""
 
     def __init__(self, status: int, slug: str, title: str, detail: str,
-                 errors: list[dict[str, Any]] | None = None) -> None:
+                 errors: list[dict[str, Any]] | None = None,
+                 headers: dict[str, str] | None = None) -> None:
         super().__init__(detail)
         self.status, self.slug, self.title, self.detail = status, slug, title, detail
-        self.errors = errors
+        self.errors, self.headers = errors, headers
 
 
 def problem_response(request: Request, p: Problem) -> JSONResponse:
@@ -35,7 +36,7 @@ def problem_response(request: Request, p: Problem) -> JSONResponse:
     if p.errors is not None:
         body["errors"] = p.errors
     return JSONResponse(jsonable_encoder(body), status_code=p.status,
-                        media_type="application/problem+json")
+                        media_type="application/problem+json", headers=p.headers)
 
 
 def _field(loc: tuple[Any, ...]) -> str:

@@ -11,6 +11,8 @@ from pathlib import Path
 import httpx
 import pytest
 
+from app.access import LOCAL_OPERATOR, ROLES, AccessService
+from app.ledger import Ledger
 from app.processes import service_env, start_api, start_worker, stop
 from app.sim.world import SimFaults, SimWorld, new_part
 from tests.factories import SPECS, spec_document, specimen_document
@@ -26,10 +28,21 @@ class RunningService:
     database_url: str
     api: subprocess.Popen[bytes]
     workers: dict[str, subprocess.Popen[bytes]] = field(default_factory=dict)
+    token: str = ""
 
-    def client(self) -> httpx.Client:
-        """An HTTP client on the API."""
-        return httpx.Client(base_url=self.base, timeout=30)
+    def issue_key(self, *roles: str, label: str = "test") -> str:
+        """A fresh API key with these roles (every role if none are named)."""
+        ledger = Ledger(self.database_url, create_schema=False)
+        try:
+            return AccessService(ledger).issue(roles or ROLES, label, LOCAL_OPERATOR)[1]
+        finally:
+            ledger.dispose()
+
+    def client(self, token: str | None = None) -> httpx.Client:
+        """An HTTP client on the API, with a key of every role unless given another token."""
+        key = self.token if token is None else token
+        headers = {"authorization": f"Bearer {key}"} if key else {}
+        return httpx.Client(base_url=self.base, timeout=30, headers=headers)
 
     def restart_worker(self, role: str) -> None:
         """Start a fresh worker process for a role (after the old one died)."""
@@ -66,6 +79,7 @@ def _start(tmp_path: Path, url: str, time_scale: float) -> Iterator[RunningServi
                                       "FRAME_SIM_TIME_SCALE": str(time_scale)})
     api, base = start_api(env, tmp_path / "logs" / "api.log")
     svc = RunningService(base, env, tmp_path, url, api)
+    svc.token = svc.issue_key()
     for role in ("robot", "profiler", "model"):
         svc.restart_worker(role)
     try:

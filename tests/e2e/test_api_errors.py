@@ -126,7 +126,9 @@ def test_an_unreachable_ledger_answers_503_with_a_problem(tmp_path: Path) -> Non
     url = "postgresql+psycopg://postgres@127.0.0.1:1/none?connect_timeout=1"
     container = bootstrap(Settings(data_dir=tmp_path, database_url=url))
     # the ledger connects lazily: the app starts, and each request finds the database down
-    with serve_in_thread(container) as client:
-        r = client.post("/v1/work-orders", json=order("a" * 64))
+    with serve_in_thread(container, roles=()) as client:   # no key can be issued: db is down
+        key = "frame_" + "0" * 16 + "_" + "x" * 43            # well-formed, so it is looked up
+        r = client.post("/v1/work-orders", json=order("a" * 64),
+                        headers={"authorization": f"Bearer {key}"})
         body = assert_problem(r, 503)
         assert r.headers["retry-after"] == "5" and "nothing was stored" in body["detail"]

@@ -4,8 +4,9 @@ from __future__ import annotations
 
 from typing import Any
 
-from fastapi import APIRouter, Query
+from fastapi import APIRouter, Depends, Query
 
+from app.api.auth import READ_EPISODES, READ_LEDGER, require
 from app.api.deps import ContainerDep
 from app.api.schemas import EpisodePublic, EventPublic
 from app.domain.conformance import uncovered
@@ -13,6 +14,7 @@ from app.domain.report import build_report
 from app.service import Episode
 
 router = APIRouter(prefix="/v1/episodes", tags=["episodes"])
+Reader = [Depends(require(*READ_EPISODES))]
 
 
 def _public(ep: Episode, container: ContainerDep) -> EpisodePublic:
@@ -29,7 +31,7 @@ def _public(ep: Episode, container: ContainerDep) -> EpisodePublic:
         rejected_attempts=s.rejected_attempts, sorted_to=s.sorted_to, events=len(ep.events))
 
 
-@router.get("", response_model=list[EpisodePublic])
+@router.get("", response_model=list[EpisodePublic], dependencies=Reader)
 def list_episodes(container: ContainerDep, limit: int = Query(100, ge=1, le=1000)
                   ) -> list[EpisodePublic]:
     """Episodes, oldest first."""
@@ -37,13 +39,14 @@ def list_episodes(container: ContainerDep, limit: int = Query(100, ge=1, le=1000
     return [_public(container.service.read(i), container) for i in ids]
 
 
-@router.get("/{episode_id}", response_model=EpisodePublic)
+@router.get("/{episode_id}", response_model=EpisodePublic, dependencies=Reader)
 def get_episode(episode_id: str, container: ContainerDep) -> EpisodePublic:
     """State and outcome of one episode."""
     return _public(container.service.read(episode_id), container)
 
 
-@router.get("/{episode_id}/events", response_model=list[EventPublic])
+@router.get("/{episode_id}/events", response_model=list[EventPublic],
+            dependencies=[Depends(require(*READ_LEDGER))])
 def get_events(episode_id: str, container: ContainerDep,
                after_version: int = Query(0, ge=0)) -> list[EventPublic]:
     """The episode's events in stream order."""
@@ -54,7 +57,7 @@ def get_events(episode_id: str, container: ContainerDep,
             for r in ep.recorded if r.version > after_version]
 
 
-@router.get("/{episode_id}/report")
+@router.get("/{episode_id}/report", dependencies=Reader)
 def get_report(episode_id: str, container: ContainerDep) -> dict[str, Any]:
     """The inspection report: scope, requirements with evidence provenance, verdict."""
     ep = container.service.read(episode_id)

@@ -7,6 +7,8 @@ from typing import Annotated, Any
 from fastapi import APIRouter, Depends, Query, Response
 from pydantic import BaseModel
 
+from app.access import Principal
+from app.api.auth import ENGINEER, READ_LEDGER, require
 from app.api.deps import ContainerDep
 from app.api.problems import Problem
 from app.domain.risk import METHODS, GroundTruth
@@ -20,6 +22,7 @@ from app.risk_service import (
 )
 
 router = APIRouter(tags=["risk"])
+Reader = [Depends(require(*READ_LEDGER))]
 
 
 def get_risk(container: ContainerDep) -> RiskService:
@@ -49,11 +52,12 @@ def _public(recorded: RecordedGroundTruth, created: bool | None = None) -> Groun
 
 @router.put("/v1/episodes/{episode_id}/ground-truth", response_model=GroundTruthPublic,
             status_code=201, responses={200: {"description": "Identical document already stored"}})
-def put_ground_truth(episode_id: str, body: GroundTruth, risk: RiskDep,
-                     response: Response) -> GroundTruthPublic:
+def put_ground_truth(episode_id: str, body: GroundTruth, risk: RiskDep, response: Response,
+                     caller: Annotated[Principal, Depends(require(*ENGINEER))]
+                     ) -> GroundTruthPublic:
     """Record an episode's ground truth (once; an identical repeat answers 200)."""
     try:
-        recorded, created = risk.record(episode_id, body)
+        recorded, created = risk.record(episode_id, body, caller.key_id)
     except GroundTruthRejected as exc:
         raise Problem(422, "ground-truth-invalid", "Ground truth does not fit the specification",
                       str(exc), [{"field": exc.field, "message": exc.message,
@@ -65,7 +69,8 @@ def put_ground_truth(episode_id: str, body: GroundTruth, risk: RiskDep,
     return _public(recorded, created)
 
 
-@router.get("/v1/episodes/{episode_id}/ground-truth", response_model=GroundTruthPublic)
+@router.get("/v1/episodes/{episode_id}/ground-truth", response_model=GroundTruthPublic,
+            dependencies=Reader)
 def get_ground_truth(episode_id: str, risk: RiskDep) -> GroundTruthPublic:
     """The recorded ground truth of an episode."""
     try:
@@ -75,7 +80,7 @@ def get_ground_truth(episode_id: str, risk: RiskDep) -> GroundTruthPublic:
                       f"episode {episode_id!r} has no ground truth recorded") from exc
 
 
-@router.get("/v1/risk")
+@router.get("/v1/risk", dependencies=Reader)
 def get_risk_decomposition(
         risk: RiskDep,
         method: Annotated[str | None, Query(description=f"one of {', '.join(METHODS)}")] = None,

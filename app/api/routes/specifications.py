@@ -3,16 +3,19 @@
 from __future__ import annotations
 
 import json
-from typing import Any
+from typing import Annotated, Any
 
 import yaml
-from fastapi import APIRouter, Request, Response
+from fastapi import APIRouter, Depends, Request, Response
 
+from app.access import Principal
+from app.api.auth import ENGINEER, READ_CATALOGUE, require
 from app.api.deps import ContainerDep
 from app.api.problems import Problem
 from app.api.schemas import SpecificationPublic
 
 router = APIRouter(prefix="/v1/specifications", tags=["specifications"])
+Reader = [Depends(require(*READ_CATALOGUE))]
 
 MAX_DOCUMENT_BYTES = 2_000_000
 
@@ -36,11 +39,12 @@ async def _document(request: Request) -> Any:
              openapi_extra={"requestBody": {"content": {
                  "application/json": {"schema": {"type": "object"}},
                  "application/yaml": {"schema": {"type": "string"}}}, "required": True}})
-async def register_specification(request: Request, response: Response,
-                                 container: ContainerDep) -> SpecificationPublic:
+async def register_specification(request: Request, response: Response, container: ContainerDep,
+                                 caller: Annotated[Principal, Depends(require(*ENGINEER))]
+                                 ) -> SpecificationPublic:
     """Validate and store a specification; the same content always gets the same revision."""
     doc = await _document(request)
-    stored, created = container.catalog.register(doc)
+    stored, created = container.catalog.register(doc, registered_by=caller.key_id)
     if not created:
         response.status_code = 200
     response.headers["Location"] = f"/v1/specifications/{stored.revision}"
@@ -49,14 +53,14 @@ async def register_specification(request: Request, response: Response,
                                family=s.family, created=created)
 
 
-@router.get("", response_model=list[SpecificationPublic])
+@router.get("", response_model=list[SpecificationPublic], dependencies=Reader)
 def list_specifications(container: ContainerDep) -> list[SpecificationPublic]:
     """Every stored specification revision."""
     return [SpecificationPublic(**{k: row[k] for k in ("id", "revision", "title", "family")})
             for row in container.catalog.list()]
 
 
-@router.get("/{revision}", response_model=SpecificationPublic)
+@router.get("/{revision}", response_model=SpecificationPublic, dependencies=Reader)
 def get_specification(revision: str, container: ContainerDep) -> SpecificationPublic:
     """One specification revision, with its canonical document."""
     stored = container.catalog.get(revision)

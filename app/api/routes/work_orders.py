@@ -2,8 +2,12 @@
 
 from __future__ import annotations
 
-from fastapi import APIRouter, Response
+from typing import Annotated
 
+from fastapi import APIRouter, Depends, Response
+
+from app.access import Principal
+from app.api.auth import MES, require
 from app.api.deps import ContainerDep
 from app.api.problems import Problem
 from app.api.schemas import WorkOrderCreate, WorkOrderPublic
@@ -15,8 +19,8 @@ router = APIRouter(prefix="/v1/work-orders", tags=["work orders"])
 
 
 @router.post("", status_code=201, response_model=WorkOrderPublic)
-def create_work_order(body: WorkOrderCreate, response: Response,
-                      container: ContainerDep) -> WorkOrderPublic:
+def create_work_order(body: WorkOrderCreate, response: Response, container: ContainerDep,
+                      caller: Annotated[Principal, Depends(require(*MES))]) -> WorkOrderPublic:
     """Accept a work order and start its episode; a repeat of the same order returns it again."""
     try:
         spec = container.catalog.get(body.specification).spec
@@ -28,7 +32,8 @@ def create_work_order(body: WorkOrderCreate, response: Response,
     order = WorkOrderAccepted(
         episode_id=episode_id, order_id=body.order_id, specification=body.specification,
         specification_id=spec.id, instruction=body.instruction, part_serial=body.part_serial,
-        cell=body.cell, budgets=body.budgets, method=body.method)
+        cell=body.cell, budgets=body.budgets, method=body.method,
+        accepted_by=caller.key_id)
     _, created = container.service.accept(order)
     if not created:
         response.status_code = 200

@@ -58,6 +58,7 @@ class WorkOrderAccepted(_Input):
     cell: str = "sim"
     budgets: Budgets = Budgets()
     method: Method = "frame"
+    accepted_by: str | None = None   # the API key id that posted the order (audit only)
 
 
 class _Outcome(_Input):

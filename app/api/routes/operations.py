@@ -1,0 +1,7 @@
+"""Routes of the operations capability (being built)."""
+
+from __future__ import annotations
+
+from fastapi import APIRouter
+
+router = APIRouter()
