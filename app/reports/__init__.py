@@ -1,0 +1,1 @@
+"""Reports rendered from the ledger: the audit report (JSON, HTML, PDF, plots) and exports."""
