@@ -9,6 +9,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from functools import cached_property
 from pathlib import Path
+from typing import Literal
 
 from pydantic import SecretStr
 from pydantic_settings import BaseSettings, SettingsConfigDict
@@ -33,6 +34,18 @@ class Settings(BaseSettings):
     vlm_api_key: SecretStr | None = None
     vlm_timeout_s: float = 30.0
     vlm_image_type: str = "image/jpeg"   # content type of the LOOK images sent to the VLM
+    heartbeat_seconds: float = 5.0       # how often a worker refreshes its worker_heartbeats row
+    # /readyz needs a live worker of each of these roles; "" checks none
+    ready_roles: str = "robot,profiler,model,notifier"
+    log_format: Literal["json", "text"] = "text"
+    log_level: str = "INFO"
+    public_base_url: str = "http://127.0.0.1:8000"  # how the MES reaches this API (report links)
+    callback_timeout_s: float = 10.0       # one MES callback POST, connect to response
+    callback_backoff_base_s: float = 2.0   # wait after the first failed delivery, doubling
+    callback_backoff_max_s: float = 300.0  # longest wait between two delivery attempts
+    callback_max_age_s: float = 86400.0    # give a callback up this long after its episode closed
+    callback_allowed_hosts: str = ""       # comma list of callback hosts (*.suffix ok); "" = any
+    callback_concurrency: int = 8          # deliveries one notifier keeps in flight
 
     @property
     def resolved_database_url(self) -> str:
@@ -75,7 +88,8 @@ class Container:
     @cached_property
     def service(self) -> EpisodeService:
         """The episode service."""
-        return EpisodeService(self.ledger, self.blobs, self.catalog)
+        return EpisodeService(self.ledger, self.blobs, self.catalog,
+                              public_base_url=self.settings.public_base_url)
 
     def close(self) -> None:
         """Release connections."""

@@ -26,6 +26,7 @@ from app.ledger import (
     NewEvent,
     RecordedEvent,
 )
+from app.mes import deliver_callback
 
 EPISODE_PREFIX = "episode-"
 _ORDER_NAMESPACE = uuid.UUID("6f1c2b0e-3d55-4c7e-9a51-0c7b6b1f2a90")
@@ -64,9 +65,10 @@ class EpisodeService:
     """Accepts work orders and outcomes; the only writer of episode streams."""
 
     def __init__(self, ledger: Ledger, blobs: BlobStore, catalog: Catalog,
-                 max_retries: int = 50) -> None:
+                 max_retries: int = 50, public_base_url: str = "http://127.0.0.1:8000") -> None:
         self.ledger, self.blobs, self.catalog = ledger, blobs, catalog
         self.max_retries = max_retries
+        self.public_base_url = public_base_url
         self._context = lru_cache(maxsize=64)(self._make_context)
         self._scans: dict[str, HeightMap] = {}
 
@@ -141,6 +143,10 @@ class EpisodeService:
                     for e in decision.events]
             commands = [NewCommand(c.command_id, stream, c.role, c.type, c.payload)
                         for c in decision.commands]
+            closed = [e for e in decision.events if isinstance(e, ev.EpisodeClosed)]
+            if closed and order.callback_url:
+                # The callback rides in the closing transaction: no close without its callback.
+                commands.append(deliver_callback(order, closed[0], self.public_base_url))
             try:
                 return self.ledger.append(stream, len(recorded), new, commands=commands,
                                           complete=complete)

@@ -2,9 +2,9 @@
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Annotated, Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import AnyHttpUrl, BaseModel, ConfigDict, Field, UrlConstraints, field_validator
 
 from app.domain.episode.events import Budgets, Method
 
@@ -24,6 +24,18 @@ class WorkOrderCreate(BaseModel):
         "frame (production), or one of the benchmark baselines: exhaustive (acquire every "
         "registered requirement, report the requested ones), vlm_direct (one VLM drives the "
         "cell with none of FRAME's gates)"))
+    callback_url: Annotated[AnyHttpUrl, UrlConstraints(max_length=2000)] | None = Field(
+        default=None, description=(
+            "http(s) URL the outcome is POSTed to when the episode closes, retried with backoff "
+            "until a 2xx; each delivery carries an Idempotency-Key header"))
+
+    @field_validator("callback_url")
+    @classmethod
+    def _no_credentials(cls, url: AnyHttpUrl | None) -> AnyHttpUrl | None:
+        # The URL is stored in the ledger for good, where a password could never be erased.
+        if url is not None and (url.username or url.password):
+            raise ValueError("must not carry credentials (user:password@)")
+        return url
 
 
 class WorkOrderPublic(BaseModel):
@@ -75,3 +87,53 @@ class EventPublic(BaseModel):
     recorded_at: str
     payload: dict[str, Any]
     hash: str
+
+AttemptResult = Literal["failed", "delivered", "abandoned"]
+CallbackState = Literal["none", "awaiting-close", "pending", "delivered", "abandoned"]
+
+
+class CallbackAttemptPublic(BaseModel):
+    """One recorded delivery attempt of a callback (or its abandonment)."""
+
+    attempt: int
+    result: AttemptResult
+    recorded_at: str
+    attempted_at: str | None
+    status_code: int | None
+    error: str | None
+    next_attempt_in_s: float | None
+    reason: str | None
+    position: int
+
+
+class CallbacksPublic(BaseModel):
+    """An episode's callback: where it goes, its state and every attempt so far."""
+
+    episode_id: str
+    order_id: str | None
+    url: str | None
+    delivery_id: str | None
+    state: CallbackState
+    attempts: list[CallbackAttemptPublic]
+
+
+class WorkOrderDetailPublic(BaseModel):
+    """A work order looked up by the MES's own order id, with its episode and callback."""
+
+    order_id: str
+    episode_id: str
+    episode_url: str
+    report_url: str
+    specification: str
+    specification_id: str
+    part_serial: str
+    cell: str
+    method: str
+    accepted_at: str
+    phase: str
+    closed: bool
+    outcome: str | None
+    sorted_to: str | None
+    callback_url: str | None
+    callback_state: CallbackState
+    callbacks: list[CallbackAttemptPublic]

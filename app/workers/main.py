@@ -2,20 +2,21 @@
 
 from __future__ import annotations
 
-import logging
 import os
 import socket
 
 from app.bootstrap import Container
+from app.observability import configure_logging
 from app.sim.cell import SimCell
 from app.sim.world import SimWorld
 from app.workers.model import EmbeddedModels
+from app.workers.notifier import CallbackPolicy, Notifier
 from app.workers.profiler import SimProfiler
 from app.workers.robot import SimRobot
 from app.workers.runner import Handler, Worker
 from app.workers.vlm import VlmModels
 
-ROLES = ("robot", "profiler", "model")
+ROLES = ("robot", "profiler", "model", "notifier")
 
 
 def handlers_for(role: str, container: Container, backend: str = "sim") -> dict[str, Handler]:
@@ -23,6 +24,8 @@ def handlers_for(role: str, container: Container, backend: str = "sim") -> dict[
     if role == "model" and backend == "openai":
         return VlmModels.from_settings(container.settings, container.blobs,
                                        container.catalog).handlers()
+    if role == "notifier":
+        raise ValueError("role 'notifier' has no command handlers: build_worker runs a Notifier")
     if backend != "sim":
         choices = "'sim' or 'openai'" if role == "model" else "'sim'"
         raise ValueError(f"backend '{backend}' is not available for role '{role}'; use {choices}")
@@ -38,21 +41,35 @@ def handlers_for(role: str, container: Container, backend: str = "sim") -> dict[
 
 
 def build_worker(role: str, container: Container, backend: str = "sim",
-                 worker_id: str | None = None) -> Worker:
-    """A ready-to-run worker for one role."""
+                 worker_id: str | None = None) -> Worker | Notifier:
+    """A ready-to-run worker for one role (the notifier delivers MES callbacks over HTTP)."""
     wid = worker_id or f"{role}@{socket.gethostname()}:{os.getpid()}"
+    settings = container.settings
+    if role == "notifier":
+        if backend != "sim":
+            raise ValueError(f"backend '{backend}' is not available for role 'notifier'; "
+                             "it has none to choose")
+        return Notifier(wid, container.ledger, container.service,
+                        CallbackPolicy.from_settings(settings),
+                        lease_seconds=settings.lease_seconds,
+                        poll_seconds=settings.poll_seconds,
+                        concurrency=settings.callback_concurrency,
+                        heartbeat_seconds=settings.heartbeat_seconds)
     return Worker(role, wid, container.ledger, container.service,
                   handlers_for(role, container, backend),
                   lease_seconds=container.settings.lease_seconds,
-                  poll_seconds=container.settings.poll_seconds)
+                  poll_seconds=container.settings.poll_seconds,
+                  heartbeat_seconds=container.settings.heartbeat_seconds)
 
 
 def run_worker(role: str, container: Container, backend: str = "sim") -> None:
     """Run a worker in this process until SIGTERM/SIGINT."""
-    logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s %(message)s")
+    configure_logging(container.settings.log_format, container.settings.log_level)
     worker = build_worker(role, container, backend)
     worker.install_signal_handlers()
     try:
         worker.run()
     finally:
+        if isinstance(worker, Notifier):
+            worker.close()
         container.close()

@@ -13,7 +13,7 @@ import pytest
 
 from app.access import LOCAL_OPERATOR, ROLES, AccessService
 from app.ledger import Ledger
-from app.processes import service_env, start_api, start_worker, stop
+from app.processes import free_port, service_env, start_api, start_worker, stop
 from app.sim.world import SimFaults, SimWorld, new_part
 from tests.factories import SPECS, spec_document, specimen_document
 
@@ -75,12 +75,16 @@ class RunningService:
 
 
 def _start(tmp_path: Path, url: str, time_scale: float) -> Iterator[RunningService]:
+    port = free_port()    # known before the API starts: report links in callbacks name it
     env = service_env(tmp_path, url, {"FRAME_LEASE_SECONDS": "3", "FRAME_POLL_SECONDS": "0.2",
-                                      "FRAME_SIM_TIME_SCALE": str(time_scale)})
-    api, base = start_api(env, tmp_path / "logs" / "api.log")
+                                      "FRAME_SIM_TIME_SCALE": str(time_scale),
+                                      "FRAME_PUBLIC_BASE_URL": f"http://127.0.0.1:{port}",
+                                      "FRAME_CALLBACK_BACKOFF_BASE_S": "0.2",
+                                      "FRAME_CALLBACK_BACKOFF_MAX_S": "5"})
+    api, base = start_api(env, tmp_path / "logs" / "api.log", port)
     svc = RunningService(base, env, tmp_path, url, api)
     svc.token = svc.issue_key()
-    for role in ("robot", "profiler", "model"):
+    for role in ("robot", "profiler", "model", "notifier"):
         svc.restart_worker(role)
     try:
         yield svc

@@ -59,6 +59,7 @@ class WorkOrderAccepted(_Input):
     budgets: Budgets = Budgets()
     method: Method = "frame"
     accepted_by: str | None = None   # the API key id that posted the order (audit only)
+    callback_url: str | None = None  # where the MES wants the outcome POSTed when it closes
 
 
 class _Outcome(_Input):
