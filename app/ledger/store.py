@@ -10,13 +10,25 @@ from __future__ import annotations
 import json
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from datetime import UTC, datetime
+from datetime import UTC, datetime, timedelta
 from typing import Any
 
-from sqlalchemy import Connection, Row, func, insert, select, text
+from alembic.script import ScriptDirectory
+from sqlalchemy import (
+    Connection,
+    Engine,
+    Row,
+    create_engine,
+    func,
+    insert,
+    inspect,
+    select,
+    text,
+)
 from sqlalchemy.exc import IntegrityError
+from sqlalchemy.pool import NullPool
 
-from app.ledger import queue
+from app.ledger import heartbeats, queue
 from app.ledger.blobs import BlobStore
 from app.ledger.canonical import GENESIS_HASH, canonical_json, event_hash, parse_utc_iso, utc_iso
 from app.ledger.engine import (
@@ -32,8 +44,9 @@ from app.ledger.errors import (
     LedgerError,
     UnknownCommand,
 )
+from app.ledger.heartbeats import QueueFigures, WorkerHeartbeat
 from app.ledger.lease import LeaseKeeper
-from app.ledger.migrate import upgrade
+from app.ledger.migrate import alembic_config, upgrade
 from app.ledger.records import (
     AppendResult,
     ClaimedCommand,
@@ -56,12 +69,15 @@ __all__ = [
     "LeaseLost",
     "Ledger",
     "LedgerError",
+    "MigrationStatus",
     "NewCommand",
     "NewEvent",
     "Problem",
+    "QueueFigures",
     "RecordedEvent",
     "UnknownCommand",
     "VerificationReport",
+    "WorkerHeartbeat",
 ]
 
 Clock = Callable[[], datetime]
@@ -78,6 +94,19 @@ class _PreparedEvent:
     payload_json: str
 
 
+@dataclass(frozen=True)
+class MigrationStatus:
+    """The database's Alembic revision(s) against the heads this code ships."""
+
+    current: tuple[str, ...]
+    heads: tuple[str, ...]
+
+    @property
+    def is_current(self) -> bool:
+        """True when the schema is exactly what this code expects."""
+        return set(self.current) == set(self.heads)
+
+
 class _VersionRace(Exception):
     """A unique-key conflict on events that slipped past the version check."""
 
@@ -91,6 +120,8 @@ class Ledger:
         self._clock: Clock = clock or _utc_now
         self._postgres = is_postgres(self.engine)
         self._waiter: NotifyWaiter | PollingWaiter
+        self._probe: Engine | None = None
+        self._script_heads: tuple[str, ...] | None = None
         if self._postgres:
             conninfo = self.engine.url.set(drivername="postgresql").render_as_string(
                 hide_password=False
@@ -311,6 +342,68 @@ class Ledger:
         queue.check_role(role)
         self._waiter.wait(role, timeout_s, lambda: self.has_claimable(role))
 
+    # --- operations: worker heartbeats, queue figures, schema state -----------------------
+
+    def now(self) -> datetime:
+        """The ledger's clock, as its timestamps store it (ages are measured against this)."""
+        return self._now()
+
+    def record_heartbeat(self, *, worker_id: str, role: str, host: str, pid: int,
+                         started_at: datetime, commands_done: int,
+                         current_command_id: str | None) -> WorkerHeartbeat:
+        """Insert or refresh a worker's heartbeat row, stamped with the ledger's clock."""
+        _check_name("worker_id", worker_id)
+        queue.check_role(role)
+        with write_transaction(self.engine) as conn:
+            return heartbeats.record(conn, worker_id=worker_id, role=role, host=host, pid=pid,
+                                     started_at=started_at, now=self._now(),
+                                     commands_done=commands_done,
+                                     current_command_id=current_command_id)
+
+    def forget_worker(self, worker_id: str) -> None:
+        """Remove a cleanly stopped worker's heartbeat row."""
+        with write_transaction(self.engine) as conn:
+            heartbeats.forget(conn, worker_id)
+
+    def prune_heartbeats(self, older_than_s: float = heartbeats.STALE_AFTER_S) -> int:
+        """Remove rows of workers not seen for `older_than_s`; return how many."""
+        with write_transaction(self.engine) as conn:
+            return heartbeats.prune(conn, self._now() - timedelta(seconds=older_than_s))
+
+    def heartbeats(self) -> list[WorkerHeartbeat]:
+        """Every worker's last heartbeat, by role then worker id."""
+        with read_transaction(self.engine) as conn:
+            return heartbeats.read(conn)
+
+    def queue_figures(self) -> list[QueueFigures]:
+        """Per-role depth, held commands, oldest wait and re-deliveries, as of now."""
+        with read_transaction(self.engine) as conn:
+            return heartbeats.queue_figures(conn, self._now())
+
+    def migration_status(self, timeout_s: float = 2.0) -> MigrationStatus:
+        """The database's revision vs the code's heads, asked within about `timeout_s`.
+
+        On PostgreSQL it opens a fresh connection with a connect and statement timeout, so it
+        proves the server still accepts connections; the driver's error, wrapped by SQLAlchemy,
+        is raised when the database cannot be reached in time.
+        """
+        if self._script_heads is None:
+            script = ScriptDirectory.from_config(alembic_config())
+            self._script_heads = tuple(sorted(script.get_heads()))
+        if self._postgres:
+            if self._probe is None:
+                wait = max(2, int(timeout_s + 0.999))  # libpq's minimum, in whole seconds
+                self._probe = create_engine(self.engine.url, poolclass=NullPool,
+                                            connect_args={"connect_timeout": wait})
+            with self._probe.connect() as conn, conn.begin():
+                conn.execute(text("SELECT set_config('statement_timeout', :ms, true)"),
+                             {"ms": str(int(timeout_s * 1000))})
+                current = _schema_revisions(conn)
+        else:
+            with read_transaction(self.engine) as conn:
+                current = _schema_revisions(conn)
+        return MigrationStatus(tuple(sorted(current)), self._script_heads)
+
     # --- audit and lifecycle --------------------------------------------------------------
 
     def verify(self, blobs: BlobStore | None = None) -> VerificationReport:
@@ -334,6 +427,8 @@ class Ledger:
     def dispose(self) -> None:
         """Close the LISTEN connection and every pooled connection."""
         self._waiter.close()
+        if self._probe is not None:
+            self._probe.dispose()
         self.engine.dispose()
 
 
@@ -351,6 +446,14 @@ def _prepare_event(event: NewEvent) -> _PreparedEvent:
     if not isinstance(event.payload, dict):
         raise ValueError(f"payload of {event.type} must be a dict")
     return _PreparedEvent(event, canonical_json(event.payload))
+
+
+def _schema_revisions(conn: Connection) -> tuple[str, ...]:
+    # Alembic's own table, read directly: MigrationContext would log two INFO lines per probe.
+    if not inspect(conn).has_table("alembic_version"):
+        return ()
+    return tuple(str(v) for v in conn.execute(text("SELECT version_num FROM alembic_version"))
+                 .scalars())
 
 
 def _stream_version(conn: Connection, stream_id: str) -> int:

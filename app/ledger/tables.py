@@ -42,3 +42,17 @@ commands = Table(
     Column("completed_at", String(32), nullable=True),
     Column("last_error", Text, nullable=True),
 )
+
+# Operational state, not audited: one row per worker process (migration 0002).
+worker_heartbeats = Table(
+    "worker_heartbeats",
+    metadata,
+    Column("worker_id", String, primary_key=True),
+    Column("role", String, nullable=False),
+    Column("host", String, nullable=False),
+    Column("pid", Integer, nullable=False),
+    Column("started_at", String(32), nullable=False),
+    Column("last_seen_at", String(32), nullable=False),
+    Column("commands_done", BigInteger, nullable=False),
+    Column("current_command_id", String, nullable=True),
+)

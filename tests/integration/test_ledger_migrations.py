@@ -11,13 +11,14 @@ from pathlib import Path
 
 import pytest
 from sqlalchemy import Engine, create_engine, inspect, text
-from sqlalchemy.exc import IntegrityError
+from sqlalchemy.exc import IntegrityError, OperationalError, ProgrammingError
 
 from app.ledger import Ledger, NewEvent
 from app.ledger.engine import create_ledger_engine
 from app.ledger.migrate import downgrade, repo_root, upgrade
 
-LEDGER_TABLES = {"events", "commands"}
+LEDGER_TABLES = {"events", "commands", "worker_heartbeats"}
+HEAD = "0002_worker_heartbeats"
 EVENT = {
     "type": "T",
     "schema_version": 1,
@@ -59,7 +60,7 @@ def test_upgrade_creates_the_ledger_tables_and_downgrade_removes_them(
 
     upgrade(engine)
     assert LEDGER_TABLES <= tables(ledger_url)
-    assert revision(ledger_url) == "0001_ledger"
+    assert revision(ledger_url) == HEAD
 
     downgrade(engine)
     assert not LEDGER_TABLES & tables(ledger_url)
@@ -69,6 +70,40 @@ def test_upgrade_creates_the_ledger_tables_and_downgrade_removes_them(
     ledger = Ledger(ledger_url)
     try:
         ledger.append("ep-1", 0, [NewEvent("WorkOrderAccepted", {})])
+        assert ledger.verify().ok
+    finally:
+        ledger.dispose()
+
+
+def test_0002_adds_and_removes_worker_heartbeats_and_keeps_the_ledger_rows(
+    engine: Engine, ledger_url: str
+) -> None:
+    upgrade(engine, "0001_ledger")
+    assert "worker_heartbeats" not in tables(ledger_url)
+    ledger = Ledger(ledger_url, create_schema=False)
+    try:
+        ledger.append("ep-1", 0, [NewEvent("WorkOrderAccepted", {"n": 1})])
+        with pytest.raises(OperationalError if "sqlite" in ledger_url else ProgrammingError):
+            ledger.heartbeats()
+
+        upgrade(engine)
+        assert revision(ledger_url) == HEAD
+        started = ledger.now()
+        ledger.record_heartbeat(worker_id="robot@h:1", role="robot", host="h", pid=1,
+                                started_at=started, commands_done=3, current_command_id="c-9")
+        [beat] = ledger.heartbeats()
+        assert (beat.role, beat.pid, beat.commands_done, beat.current_command_id) == (
+            "robot", 1, 3, "c-9")
+        assert beat.started_at == started and beat.last_seen_at >= started
+        with engine.begin() as conn, pytest.raises(IntegrityError):
+            conn.execute(text(
+                "INSERT INTO worker_heartbeats (worker_id, role, host, pid, started_at, "
+                "last_seen_at, commands_done) VALUES ('w', 'robot', 'h', 1, 's', 's', -1)"))
+
+        downgrade(engine, "-1")
+        assert revision(ledger_url) == "0001_ledger"
+        assert "worker_heartbeats" not in tables(ledger_url)
+        assert [e.payload for e in ledger.read_stream("ep-1")] == [{"n": 1}]
         assert ledger.verify().ok
     finally:
         ledger.dispose()
@@ -103,7 +138,7 @@ def test_the_schema_enforces_stream_versions_and_idempotency_keys(engine: Engine
 def test_opening_a_ledger_twice_migrates_once(ledger_url: str) -> None:
     for _ in range(2):
         Ledger(ledger_url).dispose()
-    assert revision(ledger_url) == "0001_ledger"
+    assert revision(ledger_url) == HEAD
 
 
 def test_the_migrations_are_found_whatever_the_working_directory(
@@ -130,7 +165,7 @@ def test_the_alembic_cli_takes_the_url_from_frame_database_url(ledger_url: str) 
         )
 
     alembic("upgrade", "head")
-    assert revision(ledger_url) == "0001_ledger"
+    assert revision(ledger_url) == HEAD
     alembic("downgrade", "base")
     assert not LEDGER_TABLES & tables(ledger_url)
 
@@ -152,4 +187,4 @@ def test_processes_starting_together_on_an_empty_database_all_open_it(ledger_url
         process.join(60)
 
     assert [p.exitcode for p in processes] == [0, 0, 0, 0]
-    assert revision(ledger_url) == "0001_ledger"
+    assert revision(ledger_url) == HEAD
