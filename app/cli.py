@@ -5,7 +5,7 @@ from __future__ import annotations
 import json
 from datetime import UTC, datetime
 from pathlib import Path
-from typing import Annotated, Any
+from typing import Annotated, Any, Literal
 
 import typer
 import yaml
@@ -47,28 +47,42 @@ def _load(path: Path) -> Any:
 
 @cli.command()
 def serve(host: str = "127.0.0.1", port: int = 8000, data_dir: DataDir = None,
-          database_url: DbUrl = None) -> None:
+          database_url: DbUrl = None,
+          log_format: Annotated[Literal["json", "text"] | None, typer.Option(
+              help="json | text (default $FRAME_LOG_FORMAT or text)")] = None) -> None:
     """Run the HTTP API."""
     import uvicorn
 
     from app.api.app import create_app
+    from app.observability import configure_logging
 
-    container = bootstrap(_settings(data_dir, database_url))
+    settings = _settings(data_dir, database_url)
+    if log_format is not None:
+        settings = settings.model_copy(update={"log_format": log_format})
+    configure_logging(settings.log_format, settings.log_level)
+    container = bootstrap(settings)
     try:
-        uvicorn.run(create_app(container), host=host, port=port, log_level="warning")
+        # log_config=None: uvicorn's own loggers go through the handler configured above.
+        uvicorn.run(create_app(container), host=host, port=port, log_level="warning",
+                    log_config=None)
     finally:
         container.close()
 
 
 @cli.command()
 def worker(role: Annotated[str, typer.Option(help="robot | profiler | model")],
-           backend: str = "sim", data_dir: DataDir = None, database_url: DbUrl = None) -> None:
+           backend: str = "sim", data_dir: DataDir = None, database_url: DbUrl = None,
+           log_format: Annotated[Literal["json", "text"] | None, typer.Option(
+               help="json | text (default $FRAME_LOG_FORMAT or text)")] = None) -> None:
     """Run one worker process of a role."""
     from app.workers.main import ROLES, run_worker
 
     if role not in ROLES:
         raise typer.BadParameter(f"role must be one of {', '.join(ROLES)}", param_hint="--role")
-    run_worker(role, bootstrap(_settings(data_dir, database_url)), backend)
+    settings = _settings(data_dir, database_url)
+    if log_format is not None:
+        settings = settings.model_copy(update={"log_format": log_format})
+    run_worker(role, bootstrap(settings), backend)
 
 
 @sim_cli.command("place")
@@ -295,6 +309,68 @@ def keys_revoke(key_id: str, data_dir: DataDir = None, database_url: DbUrl = Non
     finally:
         container.close()
     typer.echo(f"revoked {key_id}")
+
+
+REPORT_FORMATS = ("json", "html", "pdf", "qif")
+
+
+@cli.command("report")
+def report_cmd(
+        episode_id: str,
+        fmt: Annotated[str, typer.Option("--format", help="json | html | pdf | qif")] = "json",
+        qif: Annotated[bool, typer.Option("--qif", help="shorthand for --format qif")] = False,
+        out: Annotated[Path | None, typer.Option(help="file to write (default: stdout)")] = None,
+        data_dir: DataDir = None, database_url: DbUrl = None) -> None:
+    """Write an episode's audit report from the ledger and blob store (no API needed)."""
+    import sys
+
+    from app.catalog import SpecificationNotFound
+    from app.reports.audit import audit_report
+    from app.service import EpisodeNotFound
+
+    fmt = "qif" if qif else fmt.lower()
+    if fmt not in REPORT_FORMATS:
+        raise typer.BadParameter(f"format must be one of {', '.join(REPORT_FORMATS)}",
+                                 param_hint="--format")
+    c = bootstrap(_settings(data_dir, database_url))
+    try:
+        ep = c.service.read(episode_id)
+        if ep.state.order is None:
+            raise EpisodeNotFound(episode_id)
+        index = c.catalog.index(ep.state.order.specification)
+        report = audit_report(index, ep, c.service.load_scans)
+    except EpisodeNotFound:
+        typer.echo(f"no episode {episode_id!r} in {c.settings.resolved_database_url}", err=True)
+        raise typer.Exit(1) from None
+    except SpecificationNotFound as exc:
+        typer.echo(f"episode {episode_id}: specification {exc.args[0]} is not in the ledger",
+                   err=True)
+        raise typer.Exit(1) from None
+    finally:
+        c.close()
+    if fmt == "html":
+        from app.reports.html import render_html
+        body = render_html(report)
+    elif fmt == "pdf":
+        from app.reports.pdf import render_pdf
+        body = render_pdf(report)
+    elif fmt == "qif":
+        from app.reports.qif import EpisodeStillOpen, qif_document
+        try:
+            body = qif_document(report.data, index, created=report.recorded_at)
+        except EpisodeStillOpen as exc:
+            typer.echo(str(exc), err=True)
+            raise typer.Exit(1) from None
+    else:
+        body = (json.dumps(report.data, indent=2, sort_keys=True) + "\n").encode("utf-8")
+    if out is None:
+        sys.stdout.buffer.write(body)
+        sys.stdout.buffer.flush()
+        return
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_bytes(body)
+    typer.echo(f"wrote {fmt} report of episode {episode_id} ({report.data['outcome']}) to "
+               f"{out}", err=True)
 
 
 @bench_cli.command("full-system")

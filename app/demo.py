@@ -64,11 +64,19 @@ def run_demo(data_dir: Path, specs: Path, *, specimen: str, fail_spec: bool, ins
                 echo(f"episode did not finish within {timeout:.0f} s; see {logs}")
                 return 1
             report = http.get(f"/v1/episodes/{episode}/report").json()
+            rendered = {}
+            for form in ("html", "pdf"):
+                r = http.get(f"/v1/episodes/{episode}/report.{form}", timeout=120)
+                r.raise_for_status()
+                rendered[form] = r.content
         path = data_dir / "reports" / f"{episode}.json"
         path.parent.mkdir(parents=True, exist_ok=True)
         path.write_text(json.dumps(report, indent=2, sort_keys=True), encoding="utf-8")
+        for form, body in rendered.items():
+            path.with_suffix(f".{form}").write_bytes(body)
         _print_report(report, echo)
         echo(f"report: {path}")
+        echo(f"        {path.with_suffix('.html')} (printable), {path.with_suffix('.pdf')}")
         echo(f"audit:  frame replay {episode} --data-dir {data_dir}; "
              f"frame ledger verify --data-dir {data_dir}")
         return 0

@@ -11,6 +11,7 @@ from app.api.deps import ContainerDep
 from app.api.schemas import EpisodePublic, EventPublic
 from app.domain.conformance import uncovered
 from app.domain.report import build_report
+from app.reports.audit import ledger_range
 from app.service import Episode
 
 router = APIRouter(prefix="/v1/episodes", tags=["episodes"])
@@ -68,7 +69,4 @@ def report_for(ep: Episode, container: ContainerDep) -> dict[str, Any]:
     """Build the report of an episode read from the ledger."""
     assert ep.state.order is not None
     index = container.catalog.index(ep.state.order.specification)
-    last = ep.recorded[-1]
-    ledger = {"stream": f"episode-{ep.episode_id}", "first_position": ep.positions[0],
-              "last_position": ep.positions[-1], "last_hash": last.hash}
-    return build_report(index, ep.events, ledger)
+    return build_report(index, ep.events, ledger_range(ep))
