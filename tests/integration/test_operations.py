@@ -374,7 +374,7 @@ def process_run(tmp_path_factory: pytest.TempPathFactory) -> Iterator[ProcessRun
     logs = {"api": data / "logs" / "api.log"}
     workers = {}
     try:
-        for role in CELL_ROLES:
+        for role in (*CELL_ROLES, "notifier"):    # every role /readyz requires by default
             logs[role] = data / "logs" / f"{role}.log"
             if role == "robot":     # the flag; the others take FRAME_LOG_FORMAT
                 workers[role] = spawn(["worker", "--role", role, "--log-format", "json"],
