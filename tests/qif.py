@@ -15,11 +15,22 @@ from lxml import etree
 QIF_NS = {"q": "http://qifstandards.org/xsd/qif3"}
 
 
+# Where the schema set is looked for, after FRAME_QIF_SCHEMA_DIR: `shared/qif3` beside the
+# repository or beside any folder above it (a CI clone may sit deeper than the checkout), then
+# this workplace's shared folder.
+WORKPLACE_SCHEMA_DIR = Path("/work/shared/qif3")
+
+
 def schema_dir() -> Path:
     """The folder holding QIFApplications/ and QIFLibrary/ of QIF 3.0."""
     override = os.environ.get("FRAME_QIF_SCHEMA_DIR")
-    return Path(override) if override else (
-        Path(__file__).resolve().parents[1].parent / "shared" / "qif3")
+    if override:
+        return Path(override)
+    repo = Path(__file__).resolve().parents[1]
+    candidates = [folder / "shared" / "qif3" for folder in repo.parents]
+    candidates.append(WORKPLACE_SCHEMA_DIR)
+    found = [c for c in candidates if (c / "QIFApplications" / "QIFDocument.xsd").is_file()]
+    return found[0] if found else candidates[0]
 
 
 @cache
