@@ -123,9 +123,9 @@ class VlaDevice(_Strict):
     backend: Literal["sim", "openpi"] = "sim"
     url: str = "ws://127.0.0.1:8000"
     image_keys: dict[str, Literal["wrist", "top"]] = Field(
-        default_factory=lambda: {"observation/wrist_image": "wrist",
-                                 "observation/image": "top"})
+        default={"observation/wrist_image": "wrist", "observation/image": "top"})
     state_key: str = "observation/state"
+    state_dim: int | None = Field(default=None, ge=1, le=64)   # checked against the metadata
     prompt_key: str = "prompt"
     image_size: tuple[int, int] = (224, 224)      # (height, width) the policy expects
     action_dim: int = Field(default=7, ge=1, le=64)
@@ -133,6 +133,8 @@ class VlaDevice(_Strict):
     skill_time_limits_s: dict[str, float] = Field(default_factory=dict)
     default_time_limit_s: float = Field(default=30.0, gt=0, le=600)
     connect_timeout_s: float = Field(default=5.0, gt=0, le=60)
+    request_timeout_s: float = Field(default=30.0, gt=0, le=600)  # a JAX policy compiles first
+    api_key_env: str | None = None      # name of the environment variable holding the key
 
     @field_validator("url")
     @classmethod

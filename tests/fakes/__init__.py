@@ -1,0 +1,1 @@
+"""Fakes of the systems outside FRAME, speaking their real protocols on loopback."""
