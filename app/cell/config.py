@@ -95,6 +95,7 @@ class ProfilerDevice(_Strict):
     command_port: int = Field(default=24691, ge=1, le=65535)
     high_speed_port: int = Field(default=24692, ge=1, le=65535)
     device_id: int = Field(default=0, ge=0, le=5)
+    program: int = Field(default=0, ge=0, le=15)   # the controller program the settings go to
     head: Literal["LJ-X8020", "LJ-X8060", "LJ-X8080", "LJ-X8200", "LJ-X8400", "LJ-X8900"] = (
         "LJ-X8200")
     timeout_ms: int = Field(default=5000, gt=0, le=60000)
@@ -115,6 +116,7 @@ class CameraDevice(_Strict):
     width: int = Field(default=1280, ge=64, le=4096)
     height: int = Field(default=720, ge=48, le=4096)
     fps: int = Field(default=30, ge=1, le=90)
+    capture_timeout_s: float = Field(default=2.0, gt=0, le=60)
 
 
 class VlaDevice(_Strict):
