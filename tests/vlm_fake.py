@@ -7,7 +7,9 @@ object closed with `additionalProperties: false` and every property required), w
 schema lacks an `enum` of concept ids (or names other ids than the spec's, when the fake was told
 them), or whose region-scoring request carries no base64 `data:` image. Answers come from a
 per-schema script (`grounding`, `region_scores`): what to say is up to the test, including ids
-outside S, malformed content, HTTP errors and hangs past the client's timeout.
+outside S, malformed content, HTTP errors and hangs past the client's timeout. It also lists
+its served models (`GET /v1/models`, OpenAI's model list) and its version (`GET /version`, as
+vLLM does) for the preflight probe.
 """
 
 from __future__ import annotations
@@ -46,6 +48,7 @@ class Fail:
     status: int
     message: str
     type: str = "server_error"
+    retry_after: float | None = None
 
 
 @dataclass(frozen=True)
@@ -96,9 +99,11 @@ class FakeChatServer:
     """The fake's state: the script, the requests received, and the uvicorn server."""
 
     def __init__(self, *, concept_ids: Iterable[str] | None = None,
-                 api_key: str | None = None) -> None:
+                 api_key: str | None = None, served: Iterable[str] = ("fake-vlm",),
+                 version: str | None = "0.11.0-fake") -> None:
         self.concept_ids = list(concept_ids) if concept_ids is not None else None
         self.api_key = api_key
+        self.served, self.version = list(served), version
         self.requests: list[dict[str, Any]] = []
         self.headers: list[dict[str, str]] = []
         self._script: dict[str, deque[Step]] = {}
@@ -137,8 +142,27 @@ class FakeChatServer:
             return Fail(500, f"fake server has no scripted answer for '{schema_name}'")
         return default
 
+    def _authorized(self, request: Request) -> bool:
+        return self.api_key is None or (
+            request.headers.get("authorization") == f"Bearer {self.api_key}")
+
     def _app(self) -> FastAPI:
         app = FastAPI()
+
+        @app.get("/v1/models")
+        async def models(request: Request) -> JSONResponse:
+            if not self._authorized(request):
+                return JSONResponse(error_body("Incorrect API key provided.",
+                                               "invalid_request_error", "invalid_api_key"), 401)
+            return JSONResponse({"object": "list", "data": [
+                {"id": m, "object": "model", "created": 1_700_000_000, "owned_by": "vllm"}
+                for m in self.served]})
+
+        @app.get("/version")
+        async def version() -> JSONResponse:
+            if self.version is None:
+                return JSONResponse({"detail": "Not Found"}, 404)
+            return JSONResponse({"version": self.version})
 
         @app.post("/v1/chat/completions")
         async def complete(request: Request) -> JSONResponse:
@@ -146,8 +170,7 @@ class FakeChatServer:
             with self._lock:
                 self.requests.append(body)
                 self.headers.append(dict(request.headers))
-            if self.api_key is not None and (
-                    request.headers.get("authorization") != f"Bearer {self.api_key}"):
+            if not self._authorized(request):
                 return JSONResponse(error_body("Incorrect API key provided.",
                                                "invalid_request_error", "invalid_api_key"), 401)
             problem = self._invalid(body)
@@ -161,7 +184,10 @@ class FakeChatServer:
                     await asyncio.sleep(0.01)
                 return JSONResponse(error_body("hang ended", "server_error"), 504)
             if isinstance(step, Fail):
-                return JSONResponse(error_body(step.message, step.type), step.status)
+                headers = ({"Retry-After": f"{step.retry_after:g}"}
+                           if step.retry_after is not None else None)
+                return JSONResponse(error_body(step.message, step.type), step.status,
+                                    headers=headers)
             content = step.content(body) if callable(step.content) else step.content
             return JSONResponse(self._completion(body, content, step.refusal))
 
@@ -248,10 +274,10 @@ def data_url_images(body: dict[str, Any]) -> list[bytes]:
 
 
 @contextmanager
-def fake_chat_server(*, concept_ids: Iterable[str] | None = None,
-                     api_key: str | None = None) -> Iterator[FakeChatServer]:
+def fake_chat_server(*, concept_ids: Iterable[str] | None = None, api_key: str | None = None,
+                     served: Iterable[str] = ("fake-vlm",)) -> Iterator[FakeChatServer]:
     """A started fake, stopped on exit."""
-    server = FakeChatServer(concept_ids=concept_ids, api_key=api_key)
+    server = FakeChatServer(concept_ids=concept_ids, api_key=api_key, served=served)
     server.start()
     try:
         yield server

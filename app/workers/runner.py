@@ -14,6 +14,7 @@ import threading
 from collections.abc import Callable, Mapping
 from types import FrameType, TracebackType
 
+from app.cell.devices import DeviceFault
 from app.domain.episode import events as ev
 from app.ledger import ClaimedCommand, LeaseKeeper, LeaseLost, Ledger
 from app.observability import log_context
@@ -179,7 +180,7 @@ class Worker:
                 outcome = handler(claimed)
             except Exception as exc:  # any device, model or backend failure is an outcome too
                 logger.warning("%s: %s failed: %s", self.worker_id, claimed.command_id, exc,
-                               exc_info=not isinstance(exc, DeviceError))
+                               exc_info=not isinstance(exc, DeviceError | DeviceFault))
                 outcome = ev.ActionFailed(command_id=claimed.command_id, action=claimed.type,
                                           error=f"{type(exc).__name__}: {exc}")
         if keeper.lost.is_set():

@@ -1,20 +1,20 @@
-"""Model role on a real VLM: grounding (eq. 8) and region matching (eq. 12) over chat completions.
+"""Model role on a real VLM: grounding (eq. 8), region matching (eq. 12) and the vlm_direct
+controller, over OpenAI-compatible chat completions.
 
-Both adapters speak the OpenAI-compatible `POST {base_url}/chat/completions` API and ask for a
-`json_schema` response built from S, so a server that honours strict schemas can only name
-identifiers S declares. The reply is still returned exactly as produced: the domain validates
-it against S (`validate_grounding`, `_on_matched`) and the episode retries within its budget.
+Each adapter asks for a strict `json_schema` response built from S, so a server that honours
+strict schemas can only name identifiers S declares. The exchange itself (timeouts, bounded
+retries with backoff on transport errors and 5xx, bounded re-asks with the validation error fed
+back) is `app.cell.vlm.ChatCompletions`; this module builds the prompts and schemas and turns
+each answer into one outcome event whose `provenance["attempts"]` logs every attempt.
+
+Why the attempt log rides in the outcome event rather than in events of its own: a command has
+exactly one outcome, appended with the command's id as its idempotency key, so a re-delivered
+command can never double-count; the episode's decisions depend only on the outcome, so replay
+stays exact; and the domain needs no event type for transport chatter. A reply still invalid
+when the re-asks are spent is recorded as produced: the episode rejects it (GroundingRejected,
+ModelOutputRejected) and re-dispatches within its budget, so nothing invalid is ever dispatched.
 The fake server for tests is `tests/vlm_fake.py`; a test passes an `httpx.Client` (or transport)
 in through the constructor.
-
-Exceptions::
-
-    DeviceError                  (app.workers.runner; recorded as ActionFailed)
-    └── ModelServiceError        the model service gave no usable answer
-        ├── ServiceUnreachable   timeout or connection failure
-        ├── ServiceRefused       a non-2xx status (the OpenAI error body's message is kept)
-        └── ReplyMalformed       not a chat completion, a refusal, or content that is not
-                                 the JSON object the schema asked for
 """
 
 from __future__ import annotations
@@ -23,17 +23,35 @@ import base64
 import json
 import time
 from collections.abc import Mapping, Sequence
-from types import TracebackType
-from typing import Any, Protocol, Self
+from dataclasses import dataclass, field
+from typing import Any, Generic, Protocol, TypeVar
 
 import httpx
 
 from app.bootstrap import Settings
 from app.catalog import Catalog
+from app.cell.config import VlmDevice
+from app.cell.vlm import (
+    Answer,
+    Attempt,
+    ChatCompletions,
+    ModelServiceError,
+    ReplyMalformed,
+    ServiceRefused,
+    ServiceUnreachable,
+    api_key,
+)
 from app.domain.episode import events as ev
 from app.domain.spec import Specification
 from app.ledger import BlobStore, ClaimedCommand
-from app.workers.runner import DeviceError, Handler
+from app.workers.runner import Handler
+
+__all__ = ["ModelServiceError", "OpenAIChatController", "OpenAIChatGrounder",
+           "OpenAIChatRegionMatcher", "Proposal", "ReplyMalformed", "ServiceRefused",
+           "ServiceUnreachable", "VlmModels", "controller_schema", "grounding_schema",
+           "region_scores_schema"]
+
+T = TypeVar("T")
 
 BACKEND = "openai"
 
@@ -63,24 +81,13 @@ CONTROLLER_PROMPT = (
 )
 
 
-class ModelServiceError(DeviceError):
-    """The model service gave no usable answer."""
+@dataclass(frozen=True)
+class Proposal(Generic[T]):
+    """A model's answer as produced, whether it met the response schema, and every attempt."""
 
-
-class ServiceUnreachable(ModelServiceError):
-    """No reply: the request timed out or the connection failed."""
-
-
-class ServiceRefused(ModelServiceError):
-    """The service answered with a non-2xx status."""
-
-    def __init__(self, message: str, status: int) -> None:
-        self.status = status
-        super().__init__(message)
-
-
-class ReplyMalformed(ModelServiceError):
-    """The reply is not a chat completion whose content is the JSON the schema asked for."""
+    value: T
+    conforms: bool = True
+    attempts: list[Attempt] = field(default_factory=list)
 
 
 class Grounder(Protocol):
@@ -91,8 +98,8 @@ class Grounder(Protocol):
         """Recorded as the grounder of InstructionGrounded and ScopeGrounded."""
         ...
 
-    def ground(self, instruction: str, spec: Specification) -> list[Any]:
-        """The proposed concept ids, unvalidated."""
+    def ground(self, instruction: str, spec: Specification) -> Proposal[list[Any]]:
+        """The proposed concept ids, as produced (the episode validates them against S)."""
         ...
 
 
@@ -104,8 +111,9 @@ class RegionMatcher(Protocol):
         """Recorded as the model of RegionsMatched."""
         ...
 
-    def match(self, image: bytes, regions: Sequence[Mapping[str, Any]]) -> dict[str, Any]:
-        """Region id -> score, unvalidated."""
+    def match(self, image: bytes, regions: Sequence[Mapping[str, Any]],
+              view: str | None = None) -> Proposal[dict[str, Any]]:
+        """Region id -> score as produced (the episode validates ids and ranges)."""
         ...
 
 
@@ -184,104 +192,24 @@ def vocabulary(spec: Specification) -> list[dict[str, Any]]:
             for c in spec.concepts]
 
 
-class _ChatCompletions:
-    """One OpenAI-compatible chat-completions endpoint asked for schema-constrained JSON."""
-
-    def __init__(self, base_url: str, model: str, *, api_key: str | None = None,
-                 timeout: float = 30.0, client: httpx.Client | None = None,
-                 transport: httpx.BaseTransport | None = None,
-                 temperature: float | None = 0.0) -> None:
-        if client is not None and transport is not None:
-            raise ValueError("pass either an httpx.Client or a transport, not both")
-        self.url = f"{base_url.rstrip('/')}/chat/completions"
-        self.model, self.timeout, self.temperature = model, timeout, temperature
-        self._headers = {"Authorization": f"Bearer {api_key}"} if api_key else {}
-        self._owns_client = client is None
-        self._client = client or httpx.Client(transport=transport)
-
-    def close(self) -> None:
-        """Close the HTTP client, unless it was passed in (then its owner closes it)."""
-        if self._owns_client:
-            self._client.close()
-
-    def __enter__(self) -> Self:
-        return self
-
-    def __exit__(self, exc_type: type[BaseException] | None, exc: BaseException | None,
-                 tb: TracebackType | None) -> None:
-        self.close()
-
-    def ask(self, messages: list[dict[str, Any]], name: str, schema: dict[str, Any],
-            key: str) -> Any:
-        """POST the messages, return `key` of the JSON object the reply's content holds."""
-        return self.ask_object(messages, name, schema, key)[key]
-
-    def ask_object(self, messages: list[dict[str, Any]], name: str, schema: dict[str, Any],
-                   key: str) -> dict[str, Any]:
-        """POST the messages, return the JSON object the reply's content holds (with `key`)."""
-        body: dict[str, Any] = {
-            "model": self.model,
-            "messages": messages,
-            "response_format": {"type": "json_schema",
-                                "json_schema": {"name": name, "strict": True, "schema": schema}},
-        }
-        if self.temperature is not None:
-            body["temperature"] = self.temperature
-        try:
-            response = self._client.post(self.url, json=body, headers=self._headers,
-                                         timeout=self.timeout)
-        except httpx.TimeoutException as exc:
-            raise ServiceUnreachable(
-                f"timeout: no reply from {self.url} within {self.timeout:g} s") from exc
-        except httpx.TransportError as exc:
-            raise ServiceUnreachable(f"connection error: cannot reach {self.url}: {exc}") from exc
-        if not response.is_success:
-            raise ServiceRefused(f"{self.url} answered HTTP {response.status_code}: "
-                                 f"{_error_message(response)}", response.status_code)
-        content = _content(response)
-        try:
-            parsed = json.loads(content)
-        except json.JSONDecodeError as exc:
-            raise ReplyMalformed(f"malformed JSON in the reply content ({exc.msg} at "
-                                 f"char {exc.pos}): {content[:120]!r}") from exc
-        if not isinstance(parsed, dict) or key not in parsed:
-            raise ReplyMalformed(f"the reply content has no '{key}' key: {content[:120]!r}")
-        return parsed
+def image_media_type(image: bytes, default: str = "image/jpeg") -> str:
+    """The media type of an encoded image from its magic bytes (PNG, JPEG, WebP, GIF)."""
+    if image.startswith(b"\x89PNG\r\n\x1a\n"):
+        return "image/png"
+    if image.startswith(b"\xff\xd8\xff"):
+        return "image/jpeg"
+    if image[:4] == b"RIFF" and image[8:12] == b"WEBP":
+        return "image/webp"
+    if image.startswith((b"GIF87a", b"GIF89a")):
+        return "image/gif"
+    return default
 
 
-def _error_message(response: httpx.Response) -> str:
-    # OpenAI-style servers answer {"error": {"message", "type", "param", "code"}}; others differ.
-    try:
-        err = response.json().get("error")
-    except (ValueError, AttributeError):
-        err = None
-    if isinstance(err, dict) and err.get("message"):
-        kind = err.get("type") or err.get("code")
-        return f"{kind}: {err['message']}" if kind else str(err["message"])
-    if isinstance(err, str):
-        return err
-    return response.text[:200] or response.reason_phrase
+def _proposal(answer: Answer, value: T) -> Proposal[T]:
+    return Proposal(value, answer.conforms, answer.attempts)
 
 
-def _content(response: httpx.Response) -> str:
-    try:
-        message = response.json()["choices"][0]["message"]
-    except (ValueError, KeyError, IndexError, TypeError) as exc:
-        raise ReplyMalformed(
-            f"the reply is not a chat completion (no choices[0].message): "
-            f"{response.text[:120]!r}") from exc
-    if not isinstance(message, dict):
-        raise ReplyMalformed("the reply's choices[0].message is not an object")
-    if message.get("refusal"):
-        raise ReplyMalformed(f"the model refused: {message['refusal']}")
-    content = message.get("content")
-    if not isinstance(content, str):
-        raise ReplyMalformed(f"the reply's message content is {type(content).__name__}, "
-                             "not a JSON string")
-    return content
-
-
-class OpenAIChatGrounder(_ChatCompletions):
+class OpenAIChatGrounder(ChatCompletions):
     """VLM grounder restricted by a json_schema enum to the concept ids of S (eq. 8)."""
 
     @property
@@ -289,50 +217,52 @@ class OpenAIChatGrounder(_ChatCompletions):
         """Grounder name recorded in InstructionGrounded and ScopeGrounded."""
         return f"{BACKEND}:{self.model}"
 
-    def ground(self, instruction: str, spec: Specification) -> list[Any]:
+    def ground(self, instruction: str, spec: Specification) -> Proposal[list[Any]]:
         """The concept ids the model proposes, as produced (the domain checks them against S)."""
         user = (f"Instruction: {instruction}\n\nConcept vocabulary of specification "
                 f"'{spec.id}':\n{json.dumps(vocabulary(spec), indent=1)}")
-        concepts = self.ask([{"role": "system", "content": GROUNDING_PROMPT},
-                             {"role": "user", "content": user}],
-                            "grounding", grounding_schema(spec), "concepts")
-        if not isinstance(concepts, list):
-            raise ReplyMalformed(f"'concepts' is {type(concepts).__name__}, not a list")
-        return concepts
+        answer = self.ask([{"role": "system", "content": GROUNDING_PROMPT},
+                           {"role": "user", "content": user}],
+                          "grounding", grounding_schema(spec), {"concepts": list})
+        return _proposal(answer, list(answer.value["concepts"]))
 
 
-class OpenAIChatRegionMatcher(_ChatCompletions):
-    """VLM region matcher: per-region scores of one LOOK image (eq. 12)."""
+class OpenAIChatRegionMatcher(ChatCompletions):
+    """VLM region matcher: per-region scores of one LOOK image (eq. 12).
 
-    def __init__(self, base_url: str, model: str, *, api_key: str | None = None,
-                 timeout: float = 30.0, client: httpx.Client | None = None,
-                 transport: httpx.BaseTransport | None = None,
-                 temperature: float | None = 0.0, image_type: str = "image/jpeg") -> None:
-        super().__init__(base_url, model, api_key=api_key, timeout=timeout, client=client,
-                         transport=transport, temperature=temperature)
+    `image_type` is the media type of the data URL; None reads it from the image's magic bytes.
+    """
+
+    def __init__(self, base_url: str, model: str, *, image_type: str | None = "image/jpeg",
+                 **options: Any) -> None:
+        super().__init__(base_url, model, **options)
         self.image_type = image_type
 
-    def match(self, image: bytes, regions: Sequence[Mapping[str, Any]]) -> dict[str, Any]:
+    def data_url(self, image: bytes) -> str:
+        """The image as a base64 data URL."""
+        media = self.image_type or image_media_type(image)
+        return f"data:{media};base64,{base64.b64encode(image).decode('ascii')}"
+
+    def match(self, image: bytes, regions: Sequence[Mapping[str, Any]],
+              view: str | None = None) -> Proposal[dict[str, Any]]:
         """Region id -> score as produced (the domain rejects unknown ids, out-of-range values)."""
         ids = [str(r["id"]) for r in regions]
         listing = json.dumps([{"id": r["id"], "description": r["description"]} for r in regions],
                              indent=1)
-        data_url = f"data:{self.image_type};base64,{base64.b64encode(image).decode('ascii')}"
-        user = [{"type": "text", "text": f"Regions of the specification:\n{listing}"},
-                {"type": "image_url", "image_url": {"url": data_url}}]
-        scores = self.ask([{"role": "system", "content": MATCHING_PROMPT},
+        seen = f"LOOK view {view}: " if view else ""
+        user = [{"type": "text", "text": f"{seen}Regions of the specification:\n{listing}"},
+                {"type": "image_url", "image_url": {"url": self.data_url(image)}}]
+        answer = self.ask([{"role": "system", "content": MATCHING_PROMPT},
                            {"role": "user", "content": user}],
-                          "region_scores", region_scores_schema(ids), "scores")
-        if not isinstance(scores, dict):
-            raise ReplyMalformed(f"'scores' is {type(scores).__name__}, not an object")
-        return scores
+                          "region_scores", region_scores_schema(ids), {"scores": dict})
+        return _proposal(answer, dict(answer.value["scores"]))
 
 
 class OpenAIChatController(OpenAIChatRegionMatcher):
     """The vlm_direct baseline on a real VLM: one decision per request, images attached."""
 
     def choose(self, spec: Specification, payload: Mapping[str, Any],
-               images: Mapping[str, bytes]) -> dict[str, Any]:
+               images: Mapping[str, bytes]) -> Proposal[dict[str, Any]]:
         """The ActionChosen fields of the model's next decision (the domain checks ids)."""
         context = {k: payload[k] for k in ("instruction", "observation", "look_views",
                                            "scan_slot", "step") if k in payload}
@@ -341,14 +271,15 @@ class OpenAIChatController(OpenAIChatRegionMatcher):
         user: list[dict[str, Any]] = [{"type": "text", "text": (
             f"Specification:\n{json.dumps(document)}\n\nState:\n{json.dumps(context)}")}]
         for view, image in sorted(images.items()):
-            data = base64.b64encode(image).decode("ascii")
             user += [{"type": "text", "text": f"LOOK image {view}:"},
-                     {"type": "image_url", "image_url": {"url": f"data:{self.image_type};"
-                                                                f"base64,{data}"}}]
-        reply = self.ask_object([{"role": "system", "content": CONTROLLER_PROMPT},
-                                 {"role": "user", "content": user}], "next_action",
-                                controller_schema(spec), "action")
-        return _decision(reply)
+                     {"type": "image_url", "image_url": {"url": self.data_url(image)}}]
+        answer = self.ask([{"role": "system", "content": CONTROLLER_PROMPT},
+                           {"role": "user", "content": user}], "next_action",
+                          controller_schema(spec), {"action": str, "args": dict})
+        try:
+            return _proposal(answer, _decision(answer.value))
+        except ReplyMalformed as exc:
+            raise ReplyMalformed(str(exc).removeprefix("vlm: "), answer.attempts) from exc
 
 
 def _decision(reply: Mapping[str, Any]) -> dict[str, Any]:
@@ -380,18 +311,36 @@ class VlmModels:
 
     @classmethod
     def from_settings(cls, settings: Settings, blobs: BlobStore, catalog: Catalog) -> VlmModels:
-        """Both adapters on the service FRAME_VLM_BASE_URL names."""
+        """The adapters on the service FRAME_VLM_BASE_URL names."""
         if not settings.vlm_base_url:
             raise ValueError("the 'openai' model backend needs FRAME_VLM_BASE_URL (the "
                              "OpenAI-compatible API root, e.g. https://api.openai.com/v1)")
-        url, model, timeout = settings.vlm_base_url, settings.vlm_model, settings.vlm_timeout_s
         key = settings.vlm_api_key.get_secret_value() if settings.vlm_api_key else None
-        return cls(OpenAIChatGrounder(url, model, api_key=key, timeout=timeout),
-                   OpenAIChatRegionMatcher(url, model, api_key=key, timeout=timeout,
-                                           image_type=settings.vlm_image_type),
+        return cls._build(settings.vlm_base_url, settings.vlm_model, blobs, catalog,
+                          image_type=settings.vlm_image_type, api_key=key,
+                          timeout=settings.vlm_timeout_s)
+
+    @classmethod
+    def from_device(cls, cfg: VlmDevice, blobs: BlobStore, catalog: Catalog, *,
+                    max_reasks: int = 2, transport: httpx.BaseTransport | None = None
+                    ) -> VlmModels:
+        """The adapters on the server a cell configuration's `vlm` section names (its key from
+        the environment variable `api_key_env` names; image types read from the images)."""
+        if cfg.backend != BACKEND or not cfg.base_url:
+            raise ValueError(f"devices.vlm: backend '{cfg.backend}' has no VLM server to reach; "
+                             f"use backend '{BACKEND}' with a base_url")
+        return cls._build(cfg.base_url, cfg.model, blobs, catalog, image_type=None,
+                          api_key=api_key(cfg), timeout=cfg.timeout_s,
+                          max_retries=cfg.max_retries, max_reasks=max_reasks,
+                          transport=transport)
+
+    @classmethod
+    def _build(cls, url: str, model: str, blobs: BlobStore, catalog: Catalog, *,
+               image_type: str | None, **options: Any) -> VlmModels:
+        return cls(OpenAIChatGrounder(url, model, **options),
+                   OpenAIChatRegionMatcher(url, model, image_type=image_type, **options),
                    blobs, catalog,
-                   OpenAIChatController(url, model, api_key=key, timeout=timeout,
-                                        image_type=settings.vlm_image_type))
+                   OpenAIChatController(url, model, image_type=image_type, **options))
 
     def close(self) -> None:
         """Close the adapters' HTTP clients."""
@@ -415,26 +364,57 @@ class VlmModels:
         spec = self.catalog.get(p["specification"]).spec
         images = {v: self.blobs.get(sha) for v, sha in p["observation"].get("images", {}).items()}
         started = time.monotonic()
-        fields = self.controller.choose(spec, p, images)
+        try:
+            proposal = self.controller.choose(spec, p, images)
+        except ModelServiceError as exc:
+            return _failed(cmd, exc, self.controller.model, started)
         return ev.ActionChosen(command_id=cmd.command_id, model=self.controller.model,
-                               backend=BACKEND, duration_s=time.monotonic() - started, **fields)
+                               backend=BACKEND, duration_s=_since(started),
+                               provenance=_provenance(self.controller.model, proposal),
+                               **proposal.value)
 
     def ground(self, cmd: ClaimedCommand) -> ev.Event:
         """Ground the instruction to concept ids of S (checked against S by the episode)."""
         p = cmd.payload
         spec = self.catalog.get(p["specification"]).spec
         started = time.monotonic()
-        concepts = self.grounder.ground(p["instruction"], spec)
+        try:
+            proposal = self.grounder.ground(p["instruction"], spec)
+        except ModelServiceError as exc:
+            return _failed(cmd, exc, self.grounder.name, started)
         return ev.InstructionGrounded(command_id=cmd.command_id, grounder=self.grounder.name,
-                                      concepts=concepts, backend=BACKEND,
-                                      duration_s=time.monotonic() - started)
+                                      concepts=proposal.value, backend=BACKEND,
+                                      duration_s=_since(started),
+                                      provenance=_provenance(self.grounder.name, proposal))
 
     def match(self, cmd: ClaimedCommand) -> ev.Event:
         """Score every specification region against one LOOK image."""
         p = cmd.payload
         image = self.blobs.get(p["image_sha256"])
         started = time.monotonic()
-        scores = self.matcher.match(image, p["regions"])
+        try:
+            proposal = self.matcher.match(image, p["regions"], p["view"])
+        except ModelServiceError as exc:
+            return _failed(cmd, exc, self.matcher.model, started)
         return ev.RegionsMatched(command_id=cmd.command_id, view=p["view"], round=p["round"],
-                                 scores=scores, model=self.matcher.model, backend=BACKEND,
-                                 duration_s=time.monotonic() - started)
+                                 scores=proposal.value, model=self.matcher.model,
+                                 backend=BACKEND, duration_s=_since(started),
+                                 provenance=_provenance(self.matcher.model, proposal))
+
+
+def _since(started: float) -> float:
+    return round(time.monotonic() - started, 3)
+
+
+def _provenance(model: str, proposal: Proposal[Any]) -> dict[str, Any]:
+    return {"model": model, "conforms": proposal.conforms, "attempts": proposal.attempts}
+
+
+def _failed(cmd: ClaimedCommand, exc: ModelServiceError, model: str,
+            started: float) -> ev.ActionFailed:
+    """The typed failure, with the attempt log the exception carries (the runner's form)."""
+    return ev.ActionFailed(command_id=cmd.command_id, action=cmd.type,
+                           error=f"{type(exc).__name__}: {exc}", backend=BACKEND,
+                           duration_s=_since(started),
+                           provenance={"model": model, "conforms": False,
+                                       "attempts": exc.attempts})
