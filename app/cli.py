@@ -22,6 +22,8 @@ bench_cli = typer.Typer(no_args_is_help=True, help="The paper's experiments.")
 cli.add_typer(bench_cli, name="bench")
 keys_cli = typer.Typer(no_args_is_help=True, help="API keys (run on the ledger's host).")
 cli.add_typer(keys_cli, name="keys")
+cell_cli = typer.Typer(no_args_is_help=True, help="A cell's configuration and preflight.")
+cli.add_typer(cell_cli, name="cell")
 
 REPO_SPECS = Path(__file__).resolve().parent.parent / "specs"
 DataDir = Annotated[Path | None, typer.Option(help="data folder (default $FRAME_DATA_DIR or "
@@ -371,6 +373,86 @@ def report_cmd(
     out.write_bytes(body)
     typer.echo(f"wrote {fmt} report of episode {episode_id} ({report.data['outcome']}) to "
                f"{out}", err=True)
+
+
+CellConfigArg = Annotated[Path, typer.Argument(help="cell configuration (frame-cell/1 YAML)")]
+
+
+def _cell_config(path: Path) -> Any:
+    """The validated cell config, or exit 2 with each bad YAML path on its own stderr line."""
+    from app.cell.config import CellConfigInvalid, load_cell_config
+
+    try:
+        return load_cell_config(path)
+    except CellConfigInvalid as exc:
+        typer.echo(f"{exc.source}: not a valid cell configuration", err=True)
+        for where, message in exc.errors:
+            typer.echo(f"  {where}: {message}", err=True)
+        raise typer.Exit(2) from None
+
+
+@cell_cli.command("check")
+def cell_check(
+        config: CellConfigArg,
+        as_json: Annotated[bool, typer.Option("--json", help="print the reports as JSON")] = False,
+        timeout: Annotated[float, typer.Option(min=0.1, max=600.0,
+                                               help="seconds each device may take")] = 5.0,
+        specs: Annotated[Path, typer.Option(exists=True, file_okay=False,
+                                            help="specification folder whose part families "
+                                                 "need LOOK poses")] = REPO_SPECS,
+) -> None:
+    """Probe every device of a cell; exit 1 naming each unreachable or misconfigured one."""
+    import contextlib
+    import sys
+    from dataclasses import asdict
+
+    from app.cell.check import (
+        check_cell,
+        failure_line,
+        failures,
+        look_views_of,
+        render_table,
+    )
+
+    cfg = _cell_config(config)
+    # device SDKs print to stdout (xarm-python-sdk's version banners): keep it the report's
+    with contextlib.redirect_stdout(sys.stderr):
+        reports = check_cell(cfg, timeout_s=timeout, look_views=look_views_of(specs))
+    bad = failures(reports)
+    if as_json:
+        typer.echo(json.dumps([asdict(r) for r in reports], indent=2))
+    else:
+        typer.echo(render_table(reports))
+        if not bad:
+            typer.echo(f"cell {cfg.cell_id}: all {len(reports) - 1} devices ok")
+    if bad:
+        typer.echo(f"cell {cfg.cell_id}: {len(bad)} problem(s)", err=True)
+        for r in bad:
+            typer.echo(failure_line(r), err=True)
+        raise typer.Exit(1)
+
+
+@cell_cli.command("show")
+def cell_show(config: CellConfigArg) -> None:
+    """The validated cell config: each device's backend and endpoint, poses and calibration."""
+    from app.cell.check import endpoint
+    from app.cell.config import Devices
+
+    cfg = _cell_config(config)
+    rows = [("DEVICE", "BACKEND", "ENDPOINT")] + [
+        (name, getattr(cfg.devices, name).backend, endpoint(getattr(cfg.devices, name)))
+        for name in Devices.model_fields]
+    widths = [max(len(row[i]) for row in rows) for i in range(2)]
+    typer.echo(f"cell {cfg.cell_id}  (D_T = {cfg.scanner_to_table_mm:g} mm)")
+    for name, backend, where in rows:
+        typer.echo(f"{name.ljust(widths[0])}  {backend.ljust(widths[1])}  {where}")
+    looks = ", ".join(f"{family} ({len(views)} views)"
+                      for family, views in sorted(cfg.poses.look.items())) or "none"
+    typer.echo(f"LOOK poses: {looks}")
+    typer.echo(f"scan sweep along {cfg.poses.scan.sweep_axis}, bins: "
+               f"{', '.join(sorted(cfg.poses.bins))}")
+    calibrated = [name for name, value in cfg.calibration if value is not None]
+    typer.echo(f"calibration: {', '.join(calibrated) or 'none'}")
 
 
 @bench_cli.command("full-system")

@@ -47,6 +47,8 @@ from xarm.x3.code import APIState
 from app.cell.config import ArmDevice, Pose
 from app.cell.devices import DeviceFault, DeviceReport, DeviceUnreachable, WorkspaceViolation
 
+_CONNECT_LOCK = threading.Lock()
+
 BACKEND = "xarm"
 SDK_COMMAND_PORT = 502
 REPORT_TYPES = {30001: "normal", 30002: "rich"}
@@ -137,11 +139,15 @@ class XArm:
             except Exception as exc:  # the SDK raises a bare Exception on a failed connect
                 outcome.append(exc)
 
-        previous = socket.getdefaulttimeout()
-        worker = threading.Thread(target=run, name=f"xarm-connect-{self.name}", daemon=True)
-        worker.start()
-        worker.join(self.cfg.connect_timeout_s)
-        socket.setdefaulttimeout(previous)
+        # One connect at a time per process: the SDK sets the process-wide default socket
+        # timeout while it connects, and two overlapping save/restore pairs would leave its 1 s
+        # behind for every later socket of the process.
+        with _CONNECT_LOCK:
+            previous = socket.getdefaulttimeout()
+            worker = threading.Thread(target=run, name=f"xarm-connect-{self.name}", daemon=True)
+            worker.start()
+            worker.join(self.cfg.connect_timeout_s)
+            socket.setdefaulttimeout(previous)
         if worker.is_alive():
             api.disconnect()
             raise DeviceUnreachable(self.name, f"{self.endpoint} accepted the connection but did "
