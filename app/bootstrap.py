@@ -46,6 +46,7 @@ class Settings(BaseSettings):
     callback_max_age_s: float = 86400.0    # give a callback up this long after its episode closed
     callback_allowed_hosts: str = ""       # comma list of callback hosts (*.suffix ok); "" = any
     callback_concurrency: int = 8          # deliveries one notifier keeps in flight
+    cell_config: Path | None = None        # frame-cell/1 YAML choosing each device's backend
 
     @property
     def resolved_database_url(self) -> str:

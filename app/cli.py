@@ -75,7 +75,10 @@ def serve(host: str = "127.0.0.1", port: int = 8000, data_dir: DataDir = None,
 def worker(role: Annotated[str, typer.Option(help="robot | profiler | model")],
            backend: str = "sim", data_dir: DataDir = None, database_url: DbUrl = None,
            log_format: Annotated[Literal["json", "text"] | None, typer.Option(
-               help="json | text (default $FRAME_LOG_FORMAT or text)")] = None) -> None:
+               help="json | text (default $FRAME_LOG_FORMAT or text)")] = None,
+           cell: Annotated[Path | None, typer.Option(
+               help="cell configuration (frame-cell/1 YAML) choosing each device's backend "
+                    "(default $FRAME_CELL_CONFIG)")] = None) -> None:
     """Run one worker process of a role."""
     from app.workers.main import ROLES, run_worker
 
@@ -84,7 +87,15 @@ def worker(role: Annotated[str, typer.Option(help="robot | profiler | model")],
     settings = _settings(data_dir, database_url)
     if log_format is not None:
         settings = settings.model_copy(update={"log_format": log_format})
-    run_worker(role, bootstrap(settings), backend)
+    cell_path = cell or settings.cell_config
+    if cell_path is not None and backend != "sim":
+        raise typer.BadParameter("the cell configuration chooses every device's backend; "
+                                 "drop --backend", param_hint="--backend")
+    cell_config = _cell_config(cell_path) if cell_path is not None else None
+    try:
+        run_worker(role, bootstrap(settings), backend, cell_config=cell_config)
+    except ValueError as exc:
+        raise typer.BadParameter(str(exc), param_hint="--cell") from None
 
 
 @sim_cli.command("place")

@@ -261,6 +261,9 @@ class ScanStation(_Strict):
     start: Pose
     end: Pose
     sweep_axis: Literal["x", "y", "-x", "-y"] = "y"
+    # calibrated at the station: the region-frame w of the head's Z = 0 and u of its X = 0
+    z_offset_mm: float = 0.0
+    u_offset_mm: float = 0.0
 
     @model_validator(mode="after")
     def _along_axis(self) -> ScanStation:

@@ -6,6 +6,8 @@ import os
 import socket
 
 from app.bootstrap import Container
+from app.cell.config import CellConfig
+from app.cell.workers import cell_handlers
 from app.observability import configure_logging
 from app.sim.cell import SimCell
 from app.sim.world import SimWorld
@@ -19,8 +21,15 @@ from app.workers.vlm import VlmModels
 ROLES = ("robot", "profiler", "model", "notifier")
 
 
-def handlers_for(role: str, container: Container, backend: str = "sim") -> dict[str, Handler]:
-    """The handlers of a role on a backend: `sim` for every role, `openai` for the model role."""
+def handlers_for(role: str, container: Container, backend: str = "sim",
+                 cell_config: CellConfig | None = None) -> dict[str, Handler]:
+    """The handlers of a role on a backend: `sim` for every role, `openai` for the model role;
+    with a cell configuration, on the backends it names per device."""
+    if cell_config is not None:
+        if backend != "sim":
+            raise ValueError(f"backend '{backend}' and a cell configuration both choose the "
+                             "backends; give only the cell configuration")
+        return cell_handlers(role, cell_config, container)
     if role == "model" and backend == "openai":
         return VlmModels.from_settings(container.settings, container.blobs,
                                        container.catalog).handlers()
@@ -41,7 +50,8 @@ def handlers_for(role: str, container: Container, backend: str = "sim") -> dict[
 
 
 def build_worker(role: str, container: Container, backend: str = "sim",
-                 worker_id: str | None = None) -> Worker | Notifier:
+                 worker_id: str | None = None, cell_config: CellConfig | None = None
+                 ) -> Worker | Notifier:
     """A ready-to-run worker for one role (the notifier delivers MES callbacks over HTTP)."""
     wid = worker_id or f"{role}@{socket.gethostname()}:{os.getpid()}"
     settings = container.settings
@@ -56,16 +66,17 @@ def build_worker(role: str, container: Container, backend: str = "sim",
                         concurrency=settings.callback_concurrency,
                         heartbeat_seconds=settings.heartbeat_seconds)
     return Worker(role, wid, container.ledger, container.service,
-                  handlers_for(role, container, backend),
+                  handlers_for(role, container, backend, cell_config),
                   lease_seconds=container.settings.lease_seconds,
                   poll_seconds=container.settings.poll_seconds,
                   heartbeat_seconds=container.settings.heartbeat_seconds)
 
 
-def run_worker(role: str, container: Container, backend: str = "sim") -> None:
+def run_worker(role: str, container: Container, backend: str = "sim",
+               cell_config: CellConfig | None = None) -> None:
     """Run a worker in this process until SIGTERM/SIGINT."""
     configure_logging(container.settings.log_format, container.settings.log_level)
-    worker = build_worker(role, container, backend)
+    worker = build_worker(role, container, backend, cell_config=cell_config)
     worker.install_signal_handlers()
     try:
         worker.run()

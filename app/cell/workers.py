@@ -1,0 +1,179 @@
+"""Which handlers a worker runs on a configured cell: the simulated ones, or the real adapters.
+
+`cell_handlers(role, cell, container)` reads each device's backend from the cell configuration:
+
+- robot = manipulator + wrist_camera + top_camera + vla -> `CellRobot` (xArm, RealSense, openpi);
+- profiler = measurement_arm + profiler -> `CellProfiler` (xArm, LJ-X8000);
+- model = vlm -> `VlmModels` on the configured OpenAI-compatible server.
+
+A role whose devices are all `sim` gets the simulated handlers, unchanged. A role mixing sim and
+real devices cannot work (a simulated camera cannot see the part a real arm holds, a simulated
+policy cannot move it) and is refused with a ValueError naming the devices; the one optional
+device is the top camera, needed only when the VLA's `image_keys` use it.
+
+Devices are connected lazily, on the first command that needs them, so a worker starts (and
+heartbeats) before the cell is powered; an unreachable device then fails that command as
+ActionFailed, and the next command tries to connect again.
+"""
+
+from __future__ import annotations
+
+import threading
+from collections.abc import Callable
+from typing import TYPE_CHECKING
+
+from app.cell.config import ArmDevice, CameraDevice, CellConfig, Pose
+from app.cell.devices import Arm, Camera, DeviceUnreachable, Frame
+from app.workers.runner import Handler
+
+if TYPE_CHECKING:
+    from app.bootstrap import Container
+
+ROLE_DEVICES = {"robot": ("manipulator", "wrist_camera", "top_camera", "vla"),
+                "profiler": ("measurement_arm", "profiler"), "model": ("vlm",)}
+
+
+class OnDemandArm:
+    """An xArm that opens its session (and runs the enable sequence) on first use.
+
+    After the connection is lost the session is dropped, so the next command reconnects; a
+    controller error is never cleared here (`XArm.connect` refuses to enable over one).
+    """
+
+    def __init__(self, name: str, cfg: ArmDevice) -> None:
+        from app.cell.xarm import XArm
+
+        self.name = name
+        self._arm = XArm(name, cfg)
+        self._connected = False
+        self._lock = threading.Lock()
+
+    def _ready(self) -> Arm:
+        with self._lock:
+            if not self._connected:
+                self._arm.connect()
+                self._connected = True
+        return self._arm
+
+    def _call(self, action: Callable[[Arm], Pose | None]) -> Pose | None:
+        try:
+            return action(self._ready())
+        except DeviceUnreachable:
+            self.close()
+            raise
+
+    def move_to(self, pose: Pose, *, speed_mm_s: float | None = None) -> None:
+        """See `Arm.move_to`."""
+        self._call(lambda arm: arm.move_to(pose, speed_mm_s=speed_mm_s))
+
+    def position(self) -> Pose:
+        """See `Arm.position`."""
+        pose = self._call(lambda arm: arm.position())
+        assert pose is not None
+        return pose
+
+    def grip(self, closed: bool) -> None:
+        """See `Arm.grip`."""
+        self._call(lambda arm: arm.grip(closed))
+
+    def stop(self) -> None:
+        """See `Arm.stop`."""
+        self._call(lambda arm: arm.stop())
+
+    def close(self) -> None:
+        """Release the session (idempotent); the next call reconnects."""
+        with self._lock:
+            self._connected = False
+            self._arm.close()
+
+
+class OnDemandCamera:
+    """A camera built (and streaming) from its first capture; dropped again when it is lost."""
+
+    def __init__(self, name: str, open_camera: Callable[[], Camera]) -> None:
+        self.name, self._open = name, open_camera
+        self._camera: Camera | None = None
+        self._lock = threading.Lock()
+
+    @property
+    def serial(self) -> str | None:
+        """The device serial once streaming, else None."""
+        return getattr(self._camera, "serial", None)
+
+    def capture(self) -> Frame:
+        """See `Camera.capture`."""
+        with self._lock:
+            if self._camera is None:
+                self._camera = self._open()
+            camera = self._camera
+        try:
+            return camera.capture()
+        except DeviceUnreachable:
+            self.close()
+            raise
+
+    def close(self) -> None:
+        """Stop streaming (idempotent)."""
+        with self._lock:
+            camera, self._camera = self._camera, None
+        if camera is not None:
+            camera.close()
+
+
+def realsense(name: str, cfg: CameraDevice) -> OnDemandCamera:
+    """A RealSense camera that starts streaming on its first capture."""
+    def open_camera() -> Camera:
+        from app.cell.realsense import RealSenseCamera
+
+        return RealSenseCamera(name, cfg)
+    return OnDemandCamera(name, open_camera)
+
+
+def _check_role(role: str, cell: CellConfig) -> bool:
+    """True when the role's devices are all real; False when all sim; ValueError if mixed."""
+    backends = cell.backends()
+    names = list(ROLE_DEVICES[role])
+    if role == "robot" and "top" not in cell.devices.vla.image_keys.values():
+        names.remove("top_camera")   # unused by the policy: either backend is harmless
+    sim = [n for n in names if backends[n] == "sim"]
+    real = [n for n in names if backends[n] != "sim"]
+    if sim and real:
+        raise ValueError(f"the {role} role mixes simulated devices ({', '.join(sim)}) with real "
+                         f"ones ({', '.join(f'{n}: {backends[n]}' for n in real)}); switch all "
+                         f"of {', '.join(names)} to their real backends, or all to sim")
+    return bool(real)
+
+
+def cell_handlers(role: str, cell: CellConfig, container: Container) -> dict[str, Handler]:
+    """The handlers of a role on the cell's configured backends (connecting nothing yet)."""
+    if role not in ROLE_DEVICES:
+        from app.workers.main import handlers_for
+
+        return handlers_for(role, container)   # the notifier's error, or an unknown role's
+    if not _check_role(role, cell):
+        from app.workers.main import handlers_for
+
+        return handlers_for(role, container, "sim")
+    d = cell.devices
+    if role == "robot":
+        from app.cell.openpi import OpenPiClient
+        from app.cell.robot import CellRobot
+
+        uses_top = "top" in d.vla.image_keys.values()
+        top = realsense("top_camera", d.top_camera) if uses_top else None
+        catalog = container.catalog
+        return CellRobot(cell, OnDemandArm("manipulator", d.manipulator),
+                         realsense("wrist_camera", d.wrist_camera), top,
+                         OpenPiClient(d.vla, name="vla"), container.blobs,
+                         family_of=lambda rev: catalog.get(rev).spec.family).handlers()
+    if role == "profiler":
+        from app.cell.ljx import LjxProfiler
+        from app.cell.profiler import CellProfiler
+
+        return CellProfiler(cell, OnDemandArm("measurement_arm", d.measurement_arm),
+                            LjxProfiler("profiler", d.profiler), container.blobs,
+                            z_offset_mm=cell.poses.scan.z_offset_mm,
+                            u_offset_mm=cell.poses.scan.u_offset_mm).handlers()
+    from app.workers.vlm import VlmModels
+
+    return VlmModels.from_device(d.vlm, container.blobs, container.catalog).handlers()

@@ -1,0 +1,530 @@
+"""The real-cell robot and profiler handlers against the protocol fakes, and their wiring.
+
+Each handler is called with a hand-made ClaimedCommand, as the worker loop would: the xArm fakes
+speak the SDK's Modbus-TCP (each on its own 127/8 address), the cameras are librealsense software
+devices fed from a thread, the policy is the scripted openpi server, and the profiler is the
+LJX8_IF fake compiled from C. One test runs the production Worker on a real ledger (SQLite and
+PostgreSQL) to show an arm fault becoming a recorded ActionFailed.
+"""
+
+from __future__ import annotations
+
+import math
+import struct
+import subprocess
+import threading
+import time
+from collections.abc import Iterator
+from datetime import UTC, datetime
+from pathlib import Path
+from typing import Any
+
+import cv2
+import numpy as np
+import pytest
+import yaml
+from typer.testing import CliRunner
+
+from app.bootstrap import Settings, bootstrap
+from app.cell.config import CameraDevice, CellConfig, Pose, load_cell_config, parse_cell_config
+from app.cell.devices import DeviceFault
+from app.cell.ljx import LjxProfiler
+from app.cell.openpi import OpenPiClient
+from app.cell.profiler import CellProfiler
+from app.cell.realsense import RealSenseCamera
+from app.cell.robot import CellRobot
+from app.cell.workers import OnDemandArm, OnDemandCamera, cell_handlers
+from app.cli import cli
+from app.domain.acquisition import AcquisitionPlan, ZWindow
+from app.domain.episode import events as ev
+from app.domain.episode.measurement import plan_to_dict
+from app.domain.metrology.scan import ReturnCode, scan_from_bytes
+from app.domain.metrology.sweep import synchronize_sweep
+from app.harness import InProcessCell
+from app.ledger import ClaimedCommand, MemoryBlobStore
+from app.processes import free_port
+from app.workers.main import handlers_for
+from app.workers.runner import DeviceError
+from tests.cell import of_type
+from tests.fakes.openpi_server import OpenPiServer, ScriptedPolicy
+from tests.fakes.realsense import SoftwareD435i, StreamModel
+from tests.fakes.xarm_controller import FakeXArm
+
+REPO = Path(__file__).resolve().parents[2]
+SIM_CELL = REPO / "specs" / "cells" / "sim.yaml"
+LJX_SOURCE = REPO / "tests" / "fakes" / "ljx8_fake.c"
+W, H, FPS = 96, 72, 30
+STREAM = StreamModel(W, H, fx=80.5, fy=81.0, ppx=47.25, ppy=35.75)
+HORIZON = 3
+POINTS, X_START, X_PITCH = 400, -500_000, 5_000       # 0.01 µm: X from -5 mm, 50 µm pitch
+SPECIALS = (ReturnCode.ALARM, ReturnCode.INVALID, ReturnCode.DEAD_ZONE,
+            ReturnCode.NOT_PROCESSED)
+
+
+def colour_pattern(n: int) -> np.ndarray:
+    """A different RGB image per frame number."""
+    v, u = np.mgrid[0:H, 0:W]
+    return np.stack([(u * 2 + n) % 256, (v * 3 + 7 * n) % 256,
+                     (u + v + 11 * n) % 256], axis=-1).astype(np.uint8)
+
+
+def policy_pose(n: int, i: int) -> list[float]:
+    """The action the test policy answers as row i of its n-th chunk: TCP pose + gripper
+    (open through the first chunk, closed from the second: each toggle waits for the G2)."""
+    return [350.0 + 10 * n + 5 * i, -20.0 + 20 * i, 300.0, 180.0, 0.0, 10.0 * i,
+            0.9 if n >= 2 else 0.1]
+
+
+class PosePolicyServer(OpenPiServer):
+    """The scripted server answering workspace poses in our action convention."""
+
+    def _infer(self, frame: bytes | str, connection: int) -> dict[str, Any]:
+        result = super()._infer(frame, connection)
+        n = int(result["actions"][0, 0] // 1000)
+        result["actions"] = np.array([policy_pose(n, i) for i in range(HORIZON)],
+                                     dtype=np.float32)
+        return result
+
+
+def claimed(type_: str, payload: dict[str, Any], attempt: int = 1,
+            command_id: str = "ep-1.c0001") -> ClaimedCommand:
+    """A command as the ledger hands it to a worker."""
+    return ClaimedCommand(command_id=command_id, stream_id="episode-ep-1", role="robot",
+                          type=type_, payload={"episode_id": "ep-1", **payload},
+                          lease_token="t", lease_expires_at=datetime.now(UTC), attempt=attempt)
+
+
+def move_targets(fake: FakeXArm) -> list[tuple[list[float], float]]:
+    """Every MOVE_LINE the fake received: ([x, y, z mm, roll, pitch, yaw deg], speed mm/s)."""
+    out = []
+    for r in fake.requests:
+        if r.name == "MOVE_LINE":
+            v = struct.unpack("<10f", r.params[:40])
+            out.append(([*v[:3], *(math.degrees(a) for a in v[3:6])], v[6]))
+    return out
+
+
+def close_to(a: list[float], b: list[float], tol: float = 1e-3) -> bool:
+    """Poses equal up to float32 and angle wrap-around."""
+    return all(abs(math.remainder(x - y, 360.0) if k >= 3 else x - y) <= tol
+               for k, (x, y) in enumerate(zip(a, b, strict=True)))
+
+
+def cell_document(**devices: dict[str, Any]) -> dict[str, Any]:
+    """specs/cells/sim.yaml with device sections replaced."""
+    doc = yaml.safe_load(SIM_CELL.read_text(encoding="utf-8"))
+    for name, section in devices.items():
+        doc["devices"][name] = {**doc["devices"][name], **section}
+    return dict(doc)
+
+
+def arm_section(fake: FakeXArm, **extra: Any) -> dict[str, Any]:
+    return {"backend": "xarm", "host": fake.host, "connect_timeout_s": 2.0,
+            "motion_timeout_s": 10.0, "speed_mm_s": 200.0, **extra}
+
+
+# ---- the robot role -----------------------------------------------------------------------
+
+
+class Feeder:
+    """Feeds both software cameras a new frame pair every 1/60 s from a thread."""
+
+    def __init__(self, cameras: list[SoftwareD435i]) -> None:
+        self.cameras, self.n = cameras, 0
+        self._stop = threading.Event()
+        self._thread = threading.Thread(target=self._run, daemon=True, name="sw-feeder")
+        self._thread.start()
+
+    def _run(self) -> None:
+        depth = np.full((H, W), 3000, dtype=np.uint16)
+        while not self._stop.wait(1 / 60):
+            self.n += 1
+            for cam in self.cameras:
+                cam.feed(self.n, colour_pattern(self.n), depth)
+
+    def stop(self) -> None:
+        self._stop.set()
+        self._thread.join()
+
+
+@pytest.fixture(scope="module")
+def manipulator() -> Iterator[FakeXArm]:
+    with FakeXArm(time_factor=0.01) as fake:
+        fake.gripper_travel_s = 0.01
+        yield fake
+
+
+@pytest.fixture(scope="module")
+def policy() -> Iterator[PosePolicyServer]:
+    server = PosePolicyServer(ScriptedPolicy(done_after={"flip the cube backward": 2},
+                                             horizon=HORIZON, state_dim=7))
+    server.start()
+    yield server
+    server.stop()
+
+
+@pytest.fixture(scope="module")
+def robot_cell(manipulator: FakeXArm, policy: PosePolicyServer) -> CellConfig:
+    return parse_cell_config(cell_document(
+        manipulator=arm_section(manipulator, gripper="g2"),
+        wrist_camera={"backend": "realsense", "width": W, "height": H, "fps": FPS,
+                      "serial": "SW-WRIST"},
+        top_camera={"backend": "realsense", "width": W, "height": H, "fps": FPS,
+                    "serial": "SW-TOP"},
+        vla={"backend": "openpi", "url": policy.url, "control_hz": 200.0,
+             "connect_timeout_s": 2.0, "skill_time_limits_s": {"spin": 0.4}}))
+
+
+@pytest.fixture(scope="module")
+def cameras() -> Iterator[tuple[RealSenseCamera, RealSenseCamera]]:
+    wrist_dev = SoftwareD435i(color=STREAM, depth=STREAM, fps=FPS, serial="SW-WRIST")
+    top_dev = SoftwareD435i(color=STREAM, depth=STREAM, fps=FPS, serial="SW-TOP")
+    feeder = Feeder([wrist_dev, top_dev])
+    wrist = top = None
+    try:
+        section = CameraDevice(backend="realsense", width=W, height=H, fps=FPS)
+        wrist = RealSenseCamera("wrist_camera", section, device=wrist_dev.device,
+                                capture_timeout_s=1.0)
+        top = RealSenseCamera("top_camera", section, device=top_dev.device,
+                              capture_timeout_s=1.0)
+        yield wrist, top
+    finally:
+        for cam in (wrist, top):
+            if cam is not None:
+                cam.close()
+        feeder.stop()
+
+
+@pytest.fixture(scope="module")
+def robot(robot_cell: CellConfig, cameras: tuple[RealSenseCamera, RealSenseCamera]
+          ) -> Iterator[tuple[CellRobot, MemoryBlobStore]]:
+    blobs = MemoryBlobStore()
+    arm = OnDemandArm("manipulator", robot_cell.devices.manipulator)
+    client = OpenPiClient(robot_cell.devices.vla)
+    yield CellRobot(robot_cell, arm, cameras[0], cameras[1], client, blobs,
+                    family_of=lambda rev: {"rev-cube": "cube"}[rev], settle_s=0.0), blobs
+    client.close()
+    arm.close()
+
+
+def test_look_moves_to_the_calibrated_pose_and_stores_the_wrist_frame_as_png(
+        robot: tuple[CellRobot, MemoryBlobStore], manipulator: FakeXArm,
+        robot_cell: CellConfig) -> None:
+    handler, blobs = robot
+    event = handler.look(claimed("Look", {"specification": "rev-cube", "view": "look_left",
+                                          "round": 1, "part_serial": "P-1",
+                                          "target_slots": ["west"]}))
+    assert isinstance(event, ev.LookObserved)
+    want = robot_cell.poses.look["cube"]["look_left"].as_list()
+    assert close_to(move_targets(manipulator)[-1][0], want)
+    assert close_to(manipulator.pose, want, tol=0.01)
+    image = cv2.cvtColor(cv2.imdecode(np.frombuffer(blobs.get(event.image_sha256), np.uint8),
+                                      cv2.IMREAD_COLOR), cv2.COLOR_BGR2RGB)
+    np.testing.assert_array_equal(image, colour_pattern(event.provenance["frame_number"]))
+    assert event.backend == "xarm+realsense" and event.view == "look_left"
+    assert event.provenance["intrinsics"]["fx"] == pytest.approx(80.5)
+    assert event.provenance["pose"]["pitch"] == -35
+
+
+def test_look_names_a_family_or_view_without_calibrated_poses(
+        robot: tuple[CellRobot, MemoryBlobStore]) -> None:
+    handler, _ = robot
+    handler.family_of = lambda rev: "bracket"
+    try:
+        with pytest.raises(DeviceError, match="no LOOK poses for part family 'bracket'"):
+            handler.look(claimed("Look", {"specification": "x", "view": "look_top", "round": 1}))
+    finally:
+        handler.family_of = lambda rev: "cube"
+    with pytest.raises(DeviceError, match="poses.look.cube has no pose for view 'look_back'"):
+        handler.look(claimed("Look", {"specification": "x", "view": "look_back", "round": 1}))
+
+
+def test_reorient_runs_the_policy_to_done_sending_its_poses_in_order(
+        robot: tuple[CellRobot, MemoryBlobStore], manipulator: FakeXArm,
+        policy: PosePolicyServer) -> None:
+    handler, _ = robot
+    before, served = len(move_targets(manipulator)), len(policy.requests)
+    event = handler.reorient(claimed("Reorient", {"skill": "flip_backward",
+                                                  "prompt": "flip the cube backward"}))
+    assert isinstance(event, ev.ReorientCompleted)
+    assert (event.reported, event.provenance["status"]) == ("succeeded", "done")
+    assert (event.provenance["requests"], event.provenance["actions"]) == (2, 2 * HORIZON)
+    sent = [pose for pose, _ in move_targets(manipulator)[before:]]
+    want = [policy_pose(n, i)[:6] for n in (1, 2) for i in range(HORIZON)]
+    assert len(sent) == len(want) and all(close_to(a, b) for a, b in zip(sent, want,
+                                                                         strict=True))
+    assert [r.prompt for r in policy.requests[served:]] == ["flip the cube backward"] * 2
+    assert manipulator.gripper_mm == pytest.approx(0.0, abs=0.5)   # the second chunk closed
+
+
+def test_reorient_that_the_policy_never_ends_fails_after_the_time_limit(
+        robot: tuple[CellRobot, MemoryBlobStore]) -> None:
+    handler, _ = robot
+    started = time.monotonic()
+    event = handler.reorient(claimed("Reorient", {"skill": "spin", "prompt": "spin forever"}))
+    took = time.monotonic() - started
+    assert isinstance(event, ev.ReorientCompleted)
+    assert (event.reported, event.provenance["status"]) == ("failed", "time_limit")
+    assert "0.4 s" in event.provenance["detail"]
+    # the limit is checked before each action; the action in progress (a move and a gripper
+    # wait, ~0.7 s on the fake) finishes first
+    assert 0.4 <= took < 0.4 + 2.0
+
+
+def test_reorient_fails_on_a_policy_error_frame(robot: tuple[CellRobot, MemoryBlobStore],
+                                                policy: PosePolicyServer) -> None:
+    handler, _ = robot
+    policy.policy.fail_on = {len(policy.requests) + 1}
+    event = handler.reorient(claimed("Reorient", {"skill": "flip_backward",
+                                                  "prompt": "flip the cube backward"}))
+    assert isinstance(event, ev.ReorientCompleted)
+    assert (event.reported, event.provenance["status"]) == ("failed", "failed")
+    assert "injected policy failure" in event.provenance["detail"]
+
+
+def test_a_redelivered_reorient_sends_no_motion(robot: tuple[CellRobot, MemoryBlobStore],
+                                                manipulator: FakeXArm) -> None:
+    handler, _ = robot
+    before = manipulator.motion_count()
+    event = handler.reorient(claimed("Reorient", {"skill": "flip_backward"}, attempt=2))
+    assert isinstance(event, ev.ReorientInterrupted) and "attempt 2" in event.reason
+    assert manipulator.motion_count() == before
+
+
+def test_sort_moves_to_the_bin_and_opens_the_gripper(
+        robot: tuple[CellRobot, MemoryBlobStore], manipulator: FakeXArm,
+        robot_cell: CellConfig) -> None:
+    handler, _ = robot
+    event = handler.sort(claimed("Sort", {"bin": "no_pass", "outcome": "FAIL"}))
+    assert isinstance(event, ev.PartSorted) and event.bin == "no_pass"
+    assert close_to(manipulator.pose, robot_cell.poses.bins["no_pass"].as_list(), tol=0.01)
+    assert manipulator.gripper_mm == pytest.approx(84.0, abs=0.5)
+
+
+def test_an_arm_error_mid_sort_propagates_as_a_device_fault(
+        robot_cell: CellConfig, cameras: tuple[RealSenseCamera, RealSenseCamera]) -> None:
+    with FakeXArm(time_factor=0.01) as fake:
+        cfg = robot_cell.model_copy(update={"devices": robot_cell.devices.model_copy(update={
+            "manipulator": robot_cell.devices.manipulator.model_copy(update={
+                "host": fake.host})})})
+        arm = OnDemandArm("manipulator", cfg.devices.manipulator)
+        handler = CellRobot(cfg, arm, cameras[0], cameras[1], OpenPiClient(cfg.devices.vla),
+                            MemoryBlobStore(), family_of=lambda rev: "cube")
+        try:
+            fake.fail_next_motion(31, at_fraction=0.5)
+            with pytest.raises(DeviceFault) as caught:
+                handler.sort(claimed("Sort", {"bin": "pass", "outcome": "PASS"}))
+            assert caught.value.code == 31 and "Collision" in str(caught.value)
+            assert "RS485_RTU" not in fake.names()     # the gripper was never commanded
+        finally:
+            arm.close()
+
+
+def test_an_arm_fault_in_the_worker_loop_is_recorded_as_action_failed(
+        ledger_url: str, tmp_path: Path, robot_cell: CellConfig,
+        cameras: tuple[RealSenseCamera, RealSenseCamera]) -> None:
+    cell = InProcessCell(tmp_path, database_url=ledger_url)
+    with FakeXArm(time_factor=0.01) as fake:
+        cfg = robot_cell.model_copy(update={"devices": robot_cell.devices.model_copy(update={
+            "manipulator": robot_cell.devices.manipulator.model_copy(update={
+                "host": fake.host})})})
+        arm = OnDemandArm("manipulator", cfg.devices.manipulator)
+        catalog = cell.container.catalog
+        robot_worker = cell.workers["robot"]
+        robot_worker.handlers = CellRobot(  # type: ignore[union-attr]
+            cfg, arm, cameras[0], cameras[1], OpenPiClient(cfg.devices.vla),
+            cell.container.blobs, family_of=lambda rev: catalog.get(rev).spec.family,
+            settle_s=0.0).handlers()
+        try:
+            fake.fail_next_motion(31, at_fraction=0.3)
+            episode_id = cell.start("WO-CELL-1")
+            failed: list[ev.ActionFailed] = []
+            for _ in range(50):
+                for worker in cell.workers.values():
+                    worker.run_once()
+                failed = of_type(cell.container.service.read(episode_id), ev.ActionFailed)
+                if failed:
+                    break
+            assert failed, "the faulted LOOK was never recorded"
+            assert failed[0].action == "Look"
+            assert failed[0].error.startswith("DeviceFault: manipulator: move to")
+            assert "controller error 31" in failed[0].error
+        finally:
+            arm.close()
+            cell.close()
+
+
+# ---- the profiler role --------------------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def ljx_library(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    out = tmp_path_factory.mktemp("ljx-workers") / "libljx8_fake.so"
+    subprocess.run(["gcc", "-shared", "-fPIC", "-O2", "-pthread", "-Wall", "-Werror",
+                    "-o", str(out), str(LJX_SOURCE)], check=True, capture_output=True)
+    return out
+
+
+def scan_plan(directions: int) -> AcquisitionPlan:
+    """A 40 mm patch at 2 kHz, 0.025 mm commanded pitch (50 mm/s), 2.5 mm lead."""
+    return AcquisitionPlan(region_id="top", window=ZWindow(range_mm=8.5, center_mm=0.5,
+                                                           f_max_hz=4000.0),
+                           pitch_u_mm=0.05, pitch_v_mm=0.025, f_s_hz=2000.0, v_s_mm_s=50.0,
+                           patch_u_mm=(-5.0, 5.0), patch_v_mm=(-20.0, 20.0), lead_mm=2.5,
+                           directions=directions)
+
+
+def test_scan_sweeps_the_station_and_stores_the_profilers_height_maps(
+        ljx_library: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    port = free_port()
+    for name in ("FAKE_LJX_FAIL", "FAKE_LJX_CONTROLLER_ERRORS", "FAKE_LJX_LUMINANCE",
+                 "FAKE_LJX_HS_INTERRUPT_AFTER"):
+        monkeypatch.delenv(name, raising=False)
+    monkeypatch.setenv("FAKE_LJX_ENDPOINTS", f"127.0.0.1:{port}")
+    monkeypatch.setenv("FAKE_LJX_POINTS", str(POINTS))
+    monkeypatch.setenv("FAKE_LJX_X_START", str(X_START))
+    monkeypatch.setenv("FAKE_LJX_X_PITCH", str(X_PITCH))
+    with FakeXArm(time_factor=0.3, pose=(400.0, 0.0, 450.0, 180.0, 0.0, 0.0)) as fake:
+        cfg = parse_cell_config(cell_document(
+            measurement_arm=arm_section(fake),
+            profiler={"backend": "ljx8000", "library_path": str(ljx_library),
+                      "host": "127.0.0.1", "command_port": port,
+                      "high_speed_port": free_port(), "timeout_ms": 2000}))
+        blobs = MemoryBlobStore()
+        arm = OnDemandArm("measurement_arm", cfg.devices.measurement_arm)
+        ljx = LjxProfiler("profiler", cfg.devices.profiler)
+        plan = scan_plan(directions=2)
+        try:
+            event = CellProfiler(cfg, arm, ljx, blobs, pose_log_hz=100.0).scan(
+                claimed("Scan", {"region": "top", "plan": plan_to_dict(plan),
+                                 "part_serial": "P-1"}))
+            targets = move_targets(fake)
+        finally:
+            ljx.close()
+            arm.close()
+    assert isinstance(event, ev.ScanAcquired) and event.reverse_scan_sha256 is not None
+    assert event.backend == "xarm+ljx8000"
+    # approach, sweep forward, approach (already there), sweep back; y runs along v
+    station_x, z = cfg.poses.scan.start.x, cfg.poses.scan.start.z
+    assert [(round(p[0], 3), round(p[1], 3), round(p[2], 3)) for p, _ in targets] == [
+        (station_x, -22.5, z), (station_x, 22.5, z), (station_x, 22.5, z), (station_x, -22.5, z)]
+    assert [round(s, 3) for _, s in targets][1::2] == [50.0, 50.0]
+    for sha, sweep, direction in zip(event.sweeps, event.provenance["sweeps"], (1, -1),
+                                     strict=True):
+        hm, extra = scan_from_bytes(blobs.get(sha))
+        assert extra["requested_region"] == "top"
+        kept = sweep["profiles_kept"]
+        assert 100 < kept < sweep["profiles_received"]          # run-up and run-out dropped
+        assert hm.shape == (kept, POINTS) and hm.meta.direction == direction
+        assert hm.meta.pitch_u_mm == pytest.approx(X_PITCH * 1e-5)
+        assert hm.meta.origin_u_mm == pytest.approx(X_START * 1e-5)
+        assert (hm.meta.origin_v_mm, hm.meta.calibration_id) == (-20.0, cfg.cell_id)
+        # acquisition row r is trigger first + r; the fake puts special value k at column
+        # 3 + k on trigger rows i = k mod 4 (0-based); stored rows are in increasing v
+        rows = sweep["first_trigger_count"] - 1 + np.arange(kept)
+        stored = rows if direction == 1 else rows[::-1]
+        for k, code in enumerate(SPECIALS):
+            at = np.flatnonzero(stored % 4 == k)
+            assert np.all(hm.code[at, 3 + k] == code)
+        assert int(np.count_nonzero(hm.code != ReturnCode.VALID)) == kept
+        synced = synchronize_sweep(hm)
+        assert synced.v_axis_mm is not None
+        assert -20.0 - 0.5 <= synced.v_axis_mm[0] < synced.v_axis_mm[-1] <= 20.0 + 0.5
+        assert synced.v_axis_mm[-1] - synced.v_axis_mm[0] > 35.0
+
+
+# ---- wiring -------------------------------------------------------------------------------
+
+
+def test_the_sim_cell_config_gives_the_sim_handlers(tmp_path: Path) -> None:
+    container = bootstrap(Settings(data_dir=tmp_path))
+    try:
+        sim = load_cell_config(SIM_CELL)
+        for role in ("robot", "profiler", "model"):
+            got = cell_handlers(role, sim, container)
+            want = handlers_for(role, container)
+            assert sorted(got) == sorted(want)
+            assert {type(h.__self__) for h in got.values()} == \
+                {type(h.__self__) for h in want.values()}  # type: ignore[attr-defined]
+    finally:
+        container.close()
+
+
+def test_a_real_cell_config_gives_the_cell_handlers_without_contacting_a_device(
+        tmp_path: Path, ljx_library: Path) -> None:
+    doc = cell_document(
+        manipulator={"backend": "xarm", "host": "127.0.0.9", "gripper": "g2"},
+        wrist_camera={"backend": "realsense", "serial": "NOT-ATTACHED"},
+        top_camera={"backend": "realsense", "serial": "NOT-ATTACHED-EITHER"},
+        vla={"backend": "openpi", "url": f"ws://127.0.0.1:{free_port()}"},
+        measurement_arm={"backend": "xarm", "host": "127.0.0.9"},
+        profiler={"backend": "ljx8000", "library_path": str(ljx_library)})
+    container = bootstrap(Settings(data_dir=tmp_path))
+    try:
+        cell = parse_cell_config(doc)
+        started = time.monotonic()
+        robot = cell_handlers("robot", cell, container)
+        profiler = handlers_for("profiler", container, cell_config=cell)
+        assert time.monotonic() - started < 1.0          # nothing was connected
+        assert sorted(robot) == ["Look", "Reorient", "Sort"]
+        assert isinstance(robot["Look"].__self__, CellRobot)  # type: ignore[attr-defined]
+        handler = robot["Look"].__self__  # type: ignore[attr-defined]
+        assert isinstance(handler.wrist, OnDemandCamera)
+        assert isinstance(profiler["Scan"].__self__, CellProfiler)  # type: ignore[attr-defined]
+        with pytest.raises(ValueError, match="give only the cell configuration"):
+            handlers_for("robot", container, "openai", cell_config=cell)
+    finally:
+        container.close()
+
+
+@pytest.mark.parametrize(("devices", "named"), [
+    ({"manipulator": {"backend": "xarm"}},
+     "mixes simulated devices (wrist_camera, top_camera, vla) with real ones (manipulator: xarm)"),
+    ({"manipulator": {"backend": "xarm"}, "wrist_camera": {"backend": "realsense"},
+      "vla": {"backend": "openpi", "image_keys": {"observation/wrist_image": "wrist"}}},
+     None),
+    ({"profiler": {"backend": "ljx8000", "library_path": "/nonexistent/libljx.so"}},
+     "mixes simulated devices (measurement_arm) with real ones (profiler: ljx8000)"),
+])
+def test_a_role_mixing_sim_and_real_devices_is_refused_naming_them(
+        tmp_path: Path, devices: dict[str, dict[str, Any]], named: str | None) -> None:
+    container = bootstrap(Settings(data_dir=tmp_path))
+    try:
+        cell = parse_cell_config(cell_document(**devices))
+        role = "profiler" if "profiler" in devices else "robot"
+        if named is None:     # the policy uses no top camera: a sim one is fine
+            assert isinstance(cell_handlers(role, cell, container)["Look"].__self__,
+                              CellRobot)  # type: ignore[attr-defined]
+        else:
+            with pytest.raises(ValueError, match=named.replace("(", r"\(").replace(")", r"\)")):
+                cell_handlers(role, cell, container)
+    finally:
+        container.close()
+
+
+def test_region_v_maps_onto_the_scan_station_around_its_midpoint() -> None:
+    cfg = load_cell_config(SIM_CELL)
+    profiler = CellProfiler(cfg, None, None, MemoryBlobStore())  # type: ignore[arg-type]
+    plan = scan_plan(1)
+    mid = profiler.pose_at(0.0, plan)
+    assert (mid.x, mid.y, mid.z) == (400.0, 0.0, 400.0)
+    assert profiler.v_of(Pose(x=400, y=17.5, z=400), plan) == pytest.approx(17.5)
+
+
+def test_frame_worker_reads_the_cell_config_from_the_option_or_the_environment(
+        tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    bad = tmp_path / "cell.yaml"
+    doc = cell_document(vla={"backend": "openpi", "url": "http://policy:8000"})
+    bad.write_text(yaml.safe_dump(doc), encoding="utf-8")
+    runner = CliRunner()
+    out = runner.invoke(cli, ["worker", "--role", "robot", "--cell", str(bad),
+                              "--data-dir", str(tmp_path)])
+    assert out.exit_code == 2
+    assert f"{bad}: not a valid cell configuration" in out.output
+    assert "devices.vla.url" in out.output and "is not a websocket URL" in out.output
+    monkeypatch.setenv("FRAME_CELL_CONFIG", str(bad))
+    out = runner.invoke(cli, ["worker", "--role", "robot", "--data-dir", str(tmp_path)])
+    assert out.exit_code == 2 and "devices.vla.url" in out.output
+    out = runner.invoke(cli, ["worker", "--role", "model", "--backend", "openai",
+                              "--data-dir", str(tmp_path)])
+    assert out.exit_code == 2 and "drop --backend" in out.output
