@@ -116,6 +116,11 @@ class CellProfiler:
         """Command type -> handler."""
         return {"Scan": self.scan}
 
+    def close(self) -> None:
+        """Release the profiler and the measurement arm (when the worker stops)."""
+        self.ljx.close()
+        self.arm.close()
+
     # ---- geometry -------------------------------------------------------------------------
 
     def pose_at(self, v_mm: float, plan: AcquisitionPlan) -> Pose:

@@ -90,6 +90,12 @@ class CellRobot:
         """Command type -> handler."""
         return {"Look": self.look, "Reorient": self.reorient, "Sort": self.sort}
 
+    def close(self) -> None:
+        """Release the arm, the cameras and the policy connection (when the worker stops)."""
+        for device in (self.policy, self.top, self.wrist, self.arm):
+            if device is not None:
+                device.close()
+
     # ---- LOOK -----------------------------------------------------------------------------
 
     def look_pose(self, specification: str, view: str) -> Pose:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import logging
 import os
 import socket
 
@@ -83,4 +84,15 @@ def run_worker(role: str, container: Container, backend: str = "sim",
     finally:
         if isinstance(worker, Notifier):
             worker.close()
+        else:   # a real cell's handlers hold device sessions: release them before exiting
+            owners = {id(o): o for h in worker.handlers.values()
+                      if (o := getattr(h, "__self__", None)) is not None}
+            for owner in owners.values():
+                close = getattr(owner, "close", None)
+                if callable(close):
+                    try:
+                        close()
+                    except Exception:
+                        logging.getLogger(__name__).warning(
+                            "%s: closing %s failed", role, type(owner).__name__, exc_info=True)
         container.close()

@@ -201,10 +201,10 @@ def robot(robot_cell: CellConfig, cameras: tuple[RealSenseCamera, RealSenseCamer
     blobs = MemoryBlobStore()
     arm = OnDemandArm("manipulator", robot_cell.devices.manipulator)
     client = OpenPiClient(robot_cell.devices.vla)
-    yield CellRobot(robot_cell, arm, cameras[0], cameras[1], client, blobs,
-                    family_of=lambda rev: {"rev-cube": "cube"}[rev], settle_s=0.0), blobs
-    client.close()
-    arm.close()
+    robot = CellRobot(robot_cell, arm, cameras[0], cameras[1], client, blobs,
+                      family_of=lambda rev: {"rev-cube": "cube"}[rev], settle_s=0.0)
+    yield robot, blobs
+    robot.close()       # what a stopping worker does: policy, cameras, arm (each idempotent)
 
 
 def test_look_moves_to_the_calibrated_pose_and_stores_the_wrist_frame_as_png(
