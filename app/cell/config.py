@@ -154,7 +154,8 @@ class VlmDevice(_Strict):
     model: str = "qwen3-vl"
     api_key_env: str | None = None      # name of the environment variable holding the key
     timeout_s: float = Field(default=30.0, gt=0, le=600)
-    max_retries: int = Field(default=2, ge=0, le=10)
+    max_retries: int = Field(default=2, ge=0, le=10)   # transport errors, 408, 429, 5xx
+    max_reasks: int = Field(default=2, ge=0, le=10)    # answers failing schema or identifiers
 
     @model_validator(mode="after")
     def _url(self) -> VlmDevice:
@@ -170,6 +171,9 @@ class SegmenterDevice(_Strict):
     backend: Literal["none", "sim", "http"] = "none"
     url: str | None = None
     timeout_s: float = Field(default=10.0, gt=0, le=600)
+    max_retries: int = Field(default=2, ge=0, le=10)
+    min_score: float = Field(default=0.5, ge=0, le=1)
+    margin_mm: float = Field(default=2.0, ge=0, le=50)   # added around a mask's scan window
 
     @model_validator(mode="after")
     def _url(self) -> SegmenterDevice:

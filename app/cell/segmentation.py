@@ -146,7 +146,8 @@ def encode_png(image: np.ndarray) -> bytes:
 class SegmentationClient:
     """The `http` segmenter backend: our contract over httpx, with bounded retries."""
 
-    def __init__(self, cfg: SegmenterDevice, *, max_retries: int = 2, backoff_s: float = 0.25,
+    def __init__(self, cfg: SegmenterDevice, *, max_retries: int | None = None,
+                 backoff_s: float = 0.25,
                  max_backoff_s: float = 4.0, client: httpx.Client | None = None,
                  transport: httpx.BaseTransport | None = None,
                  sleep: Callable[[float], None] = time.sleep) -> None:
@@ -154,9 +155,10 @@ class SegmentationClient:
             raise ValueError("devices.segmenter.url: the http backend needs the service's URL")
         if client is not None and transport is not None:
             raise ValueError("pass either an httpx.Client or a transport, not both")
+        max_retries = cfg.max_retries if max_retries is None else max_retries
         if max_retries < 0 or backoff_s < 0 or max_backoff_s < 0:
             raise ValueError("max_retries and the backoff must not be negative")
-        self.url, self.timeout = cfg.url.rstrip("/"), cfg.timeout_s
+        self.url, self.timeout, self.min_score = cfg.url.rstrip("/"), cfg.timeout_s, cfg.min_score
         self.max_retries, self.backoff_s = max_retries, backoff_s
         self.max_backoff_s, self._sleep = max_backoff_s, sleep
         self._owns_client = client is None
@@ -184,8 +186,10 @@ class SegmentationClient:
         return {"model": body["model"], "version": body["version"]}
 
     def segment(self, image: np.ndarray, prompts: Sequence[str],
-                min_score: float = 0.5) -> Segmentation:
-        """Masks of `prompts` in an (H, W, 3) RGB uint8 image, validated, best score first."""
+                min_score: float | None = None) -> Segmentation:
+        """Masks of `prompts` in an (H, W, 3) RGB uint8 image, validated, best score first
+        (`min_score` defaults to the cell config's)."""
+        min_score = self.min_score if min_score is None else min_score
         if not prompts or not all(isinstance(p, str) and p.strip() for p in prompts):
             raise ValueError("prompts: give at least one non-empty text prompt")
         if not 0.0 <= min_score <= 1.0:

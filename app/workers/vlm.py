@@ -322,7 +322,7 @@ class VlmModels:
 
     @classmethod
     def from_device(cls, cfg: VlmDevice, blobs: BlobStore, catalog: Catalog, *,
-                    max_reasks: int = 2, transport: httpx.BaseTransport | None = None
+                    max_reasks: int | None = None, transport: httpx.BaseTransport | None = None
                     ) -> VlmModels:
         """The adapters on the server a cell configuration's `vlm` section names (its key from
         the environment variable `api_key_env` names; image types read from the images)."""
@@ -331,7 +331,8 @@ class VlmModels:
                              f"use backend '{BACKEND}' with a base_url")
         return cls._build(cfg.base_url, cfg.model, blobs, catalog, image_type=None,
                           api_key=api_key(cfg), timeout=cfg.timeout_s,
-                          max_retries=cfg.max_retries, max_reasks=max_reasks,
+                          max_retries=cfg.max_retries,
+                          max_reasks=cfg.max_reasks if max_reasks is None else max_reasks,
                           transport=transport)
 
     @classmethod

@@ -105,3 +105,25 @@ def test_a_rotated_hand_eye_transform_is_accepted(doc: dict[str, Any]) -> None:
     cell = parse_cell_config(doc)
     assert cell.calibration.wrist_hand_eye is not None
     np.testing.assert_allclose(cell.calibration.wrist_hand_eye.as_array()[:3, 3], [1, 2, 3])
+
+
+def test_the_model_and_segmenter_budgets_come_from_the_cell_config(tmp_path: Path) -> None:
+    from app.catalog import Catalog
+    from app.cell.config import SegmenterDevice, VlmDevice
+    from app.cell.segmentation import SegmentationClient
+    from app.ledger import FileBlobStore, Ledger
+    from app.workers.vlm import VlmModels
+
+    ledger = Ledger(f"sqlite:///{tmp_path / 'l.sqlite'}")
+    try:
+        models = VlmModels.from_device(
+            VlmDevice(backend="openai", base_url="http://127.0.0.1:1/v1", max_retries=5,
+                      max_reasks=4), FileBlobStore(tmp_path / "b"), Catalog(ledger))
+        assert (models.grounder.max_retries, models.grounder.max_reasks) == (5, 4)
+        models.close()
+    finally:
+        ledger.dispose()
+    seg = SegmentationClient(SegmenterDevice(backend="http", url="http://127.0.0.1:1",
+                                             max_retries=3, min_score=0.8))
+    assert (seg.max_retries, seg.min_score) == (3, 0.8)
+    seg.close()
