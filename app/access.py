@@ -1,7 +1,7 @@
 """API keys with roles, kept as events in the ledger stream `access`.
 
 A key is shown once, when it is issued: `frame_<key id>_<secret>`. The ledger keeps only the
-SHA-256 of the secret (the secret is 256 random bits, so a plain digest cannot be searched; a slow
+SHA-256 of the secret (as `secret_digest`: a `*_sha256` field would name a blob to the verifier) (the secret is 256 random bits, so a plain digest cannot be searched; a slow
 password hash buys nothing here) with the key's roles, label and the key id that issued it.
 Revoking a key is another event; nothing is ever deleted, so an auditor sees who could act when.
 
@@ -111,7 +111,7 @@ class AccessService:
                 if r.type == ISSUED:
                     self._keys[p["key_id"]] = ApiKey(p["key_id"], tuple(p["roles"]), p["label"],
                                                      p["issued_by"], r.recorded_at)
-                    self._digests[p["key_id"]] = p["secret_sha256"]
+                    self._digests[p["key_id"]] = p["secret_digest"]
                 elif r.type == REVOKED and p["key_id"] in self._keys:
                     k = self._keys[p["key_id"]]
                     self._keys[k.key_id] = ApiKey(k.key_id, k.roles, k.label, k.issued_by,
@@ -137,7 +137,7 @@ class AccessService:
             raise KeyInvalid("label must be 1 to 200 characters")
         key_id, secret = secrets.token_hex(8), secrets.token_urlsafe(32)
         self._append(NewEvent(ISSUED, {"key_id": key_id, "roles": list(checked), "label": label,
-                                       "secret_sha256": _digest(secret),
+                                       "secret_digest": _digest(secret),
                                        "issued_by": issued_by}))
         return self.get(key_id), f"frame_{key_id}_{secret}"
 

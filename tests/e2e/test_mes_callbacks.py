@@ -22,7 +22,7 @@ import pytest
 from app.bootstrap import Settings, bootstrap
 from app.domain.episode import events as ev
 from app.harness import InProcessCell
-from app.ledger import Ledger, RecordedEvent, UnknownCommand
+from app.ledger import FileBlobStore, Ledger, RecordedEvent, UnknownCommand
 from app.mes import callback_stream, delivery_id_for
 from app.processes import free_port
 from app.service import episode_id_for
@@ -197,6 +197,9 @@ def test_a_receiver_refusing_three_deliveries_gets_the_outcome_once_and_the_ledg
             assert _attempts(ledger, plain) == []
             with pytest.raises(UnknownCommand):
                 ledger.command_status(delivery_id_for(plain))
+            # keys, orders, callback attempts and blobs: the whole ledger still proves itself
+            verified = ledger.verify(FileBlobStore(service.data_dir / "blobs"))
+            assert verified.ok, verified.problems
     finally:
         ledger.dispose()
     assert len(mes.received) == 4, "the order without a callback_url was never POSTed"

@@ -41,6 +41,16 @@ def test_a_key_is_shown_once_and_only_its_digest_is_stored(ledger: Ledger) -> No
     assert principal.roles == ("mes", "engineer")
 
 
+def test_a_ledger_with_keys_verifies(tmp_path: Path, ledger: Ledger) -> None:
+    from app.ledger import FileBlobStore
+
+    access = AccessService(ledger)
+    key, _ = access.issue(["admin"], "ops", LOCAL_OPERATOR)
+    access.revoke(key.key_id, LOCAL_OPERATOR)
+    result = ledger.verify(FileBlobStore(tmp_path / "blobs"))
+    assert result.ok, result.problems       # a key's digest is not a blob reference
+
+
 @pytest.mark.parametrize("bad", ["", "Bearer x", "frame_0123456789abcdef_short",
                                  "frame_zz23456789abcdef_" + "a" * 43])
 def test_malformed_tokens_are_refused(ledger: Ledger, bad: str) -> None:
@@ -93,7 +103,7 @@ def test_the_keys_api_issues_lists_and_revokes(container: Container) -> None:
         assert mes.get("/v1/specifications").status_code == 200
         assert mes.get("/v1/keys").status_code == 403
         listed = admin.get("/v1/keys").json()
-        assert all("token" not in k and "secret_sha256" not in k for k in listed)
+        assert all("token" not in k and "secret_digest" not in k for k in listed)
         assert {k["key_id"] for k in listed} >= {issued["key_id"], me}
         r = admin.delete(f"/v1/keys/{issued['key_id']}")
         assert r.status_code == 200 and r.json()["active"] is False
