@@ -1,8 +1,10 @@
 """API keys with roles, kept as events in the ledger stream `access`.
 
 A key is shown once, when it is issued: `frame_<key id>_<secret>`. The ledger keeps only the
-SHA-256 of the secret (as `secret_digest`: a `*_sha256` field would name a blob to the verifier) (the secret is 256 random bits, so a plain digest cannot be searched; a slow
-password hash buys nothing here) with the key's roles, label and the key id that issued it.
+SHA-256 of the secret, as `secret_digest` (a `*_sha256` field would name a blob to the ledger
+verifier). The secret is 256 random bits, so a plain digest cannot be searched and a slow
+password hash buys nothing here. The event also holds the key's roles, label and the key id
+that issued it.
 Revoking a key is another event; nothing is ever deleted, so an auditor sees who could act when.
 
 Roles (a key may carry several):
