@@ -9,6 +9,7 @@ from __future__ import annotations
 import os
 import uuid
 from collections.abc import Iterator
+from contextlib import contextmanager
 from datetime import UTC, datetime, timedelta
 from pathlib import Path
 
@@ -50,18 +51,36 @@ def pg_admin() -> Iterator[Engine]:
     engine.dispose()
 
 
-@pytest.fixture
-def pg_database_url(pg_admin: Engine) -> Iterator[str]:
-    """URL of a new, empty PostgreSQL database, dropped after the test."""
+@contextmanager
+def new_pg_database(admin: Engine) -> Iterator[str]:
+    """URL of a new, empty PostgreSQL database, dropped when the block ends."""
     name = f"frame_t_{uuid.uuid4().hex[:16]}"
-    with pg_admin.connect() as conn:
+    with admin.connect() as conn:
         conn.execute(text(f'CREATE DATABASE "{name}"'))
     url = make_url(pg_server_url()).set(database=name)
     try:
         yield url.render_as_string(hide_password=False)
     finally:
-        with pg_admin.connect() as conn:
+        with admin.connect() as conn:
             conn.execute(text(f'DROP DATABASE IF EXISTS "{name}" WITH (FORCE)'))
+
+
+@pytest.fixture
+def pg_database_url(pg_admin: Engine) -> Iterator[str]:
+    """URL of a new, empty PostgreSQL database, dropped after the test."""
+    with new_pg_database(pg_admin) as url:
+        yield url
+
+
+@pytest.fixture(scope="module", params=BACKENDS)
+def module_database_url(request: pytest.FixtureRequest) -> Iterator[str | None]:
+    """One database for a whole module, on each back-end: None (the in-process cell's own
+    SQLite file) or a new PostgreSQL database dropped after the module."""
+    if request.param == "sqlite":
+        yield None
+        return
+    with new_pg_database(request.getfixturevalue("pg_admin")) as url:
+        yield url
 
 
 @pytest.fixture

@@ -13,7 +13,6 @@ import json
 import logging
 import threading
 import time
-import uuid
 from collections.abc import Iterator
 from dataclasses import dataclass
 from datetime import UTC, datetime, timedelta
@@ -23,8 +22,6 @@ from typing import Any
 import httpx
 import pytest
 from prometheus_client.parser import text_string_to_metric_families
-from sqlalchemy import Engine, text
-from sqlalchemy.engine import make_url
 
 from app.bootstrap import Container, Settings, bootstrap
 from app.domain.episode import events as ev
@@ -43,7 +40,6 @@ from app.service import Episode
 from app.sim.world import SimWorld, new_part
 from app.workers.main import build_worker
 from app.workers.runner import Worker
-from tests.conftest import BACKENDS, pg_server_url
 from tests.factories import SPECS, spec_document, specimen_document
 from tests.http import serve_in_thread
 
@@ -96,26 +92,10 @@ class Scraped:
     head: int
 
 
-@pytest.fixture(scope="module", params=BACKENDS)
-def database(request: pytest.FixtureRequest) -> Iterator[str | None]:
-    """A fresh database for the module: a SQLite file (None), or a new PostgreSQL database."""
-    if request.param == "sqlite":
-        yield None
-        return
-    admin: Engine = request.getfixturevalue("pg_admin")
-    name = f"frame_t_{uuid.uuid4().hex[:16]}"
-    with admin.connect() as conn:
-        conn.execute(text(f'CREATE DATABASE "{name}"'))
-    try:
-        yield make_url(pg_server_url()).set(database=name).render_as_string(hide_password=False)
-    finally:
-        with admin.connect() as conn:
-            conn.execute(text(f'DROP DATABASE IF EXISTS "{name}" WITH (FORCE)'))
-
-
 @pytest.fixture(scope="module")
-def scraped(database: str | None, tmp_path_factory: pytest.TempPathFactory) -> Iterator[Scraped]:
-    cell = InProcessCell(tmp_path_factory.mktemp("ops"), database)
+def scraped(module_database_url: str | None,
+        tmp_path_factory: pytest.TempPathFactory) -> Iterator[Scraped]:
+    cell = InProcessCell(tmp_path_factory.mktemp("ops"), module_database_url)
     try:
         passed = cell.run(cell.start("WO-ops-pass", faults={"z_offset_mm": -3.0}))
         unresolved = cell.run(cell.start("WO-ops-unresolved",

@@ -18,14 +18,11 @@ from typing import Any
 
 import httpx
 import pytest
-from sqlalchemy import Engine, text
-from sqlalchemy.engine import make_url
 
 from app.domain.episode.events import Budgets
 from app.harness import InProcessCell
 from app.reviews import REVIEW_EVENT, review_stream
 from app.service import stream_of
-from tests.conftest import BACKENDS, pg_server_url
 from tests.http import issue_key, serve_in_thread
 
 pytestmark = pytest.mark.slow
@@ -56,26 +53,10 @@ def key_id(token: str) -> str:
     return token.split("_")[1]
 
 
-@pytest.fixture(scope="module", params=BACKENDS)
-def database(request: pytest.FixtureRequest) -> Iterator[str | None]:
-    """A fresh database for the module: a SQLite file, or a new PostgreSQL database."""
-    if request.param == "sqlite":
-        yield None
-        return
-    admin: Engine = request.getfixturevalue("pg_admin")
-    name = f"frame_t_{uuid.uuid4().hex[:16]}"
-    with admin.connect() as conn:
-        conn.execute(text(f'CREATE DATABASE "{name}"'))
-    try:
-        yield make_url(pg_server_url()).set(database=name).render_as_string(hide_password=False)
-    finally:
-        with admin.connect() as conn:
-            conn.execute(text(f'DROP DATABASE IF EXISTS "{name}" WITH (FORCE)'))
-
-
 @pytest.fixture(scope="module")
-def ran(database: str | None, tmp_path_factory: pytest.TempPathFactory) -> Iterator[Cell]:
-    cell = InProcessCell(tmp_path_factory.mktemp("reviews"), database)
+def ran(module_database_url: str | None,
+        tmp_path_factory: pytest.TempPathFactory) -> Iterator[Cell]:
+    cell = InProcessCell(tmp_path_factory.mktemp("reviews"), module_database_url)
     episodes = {}
     for name in ("u1", "u2", "u3", "u4"):
         episodes[name] = cell.start(f"WO-{name}", faults=AMBIGUOUS, budgets=ONE_LOOK)

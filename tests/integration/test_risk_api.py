@@ -19,22 +19,18 @@ record of what each scan really saw, and is recorded through `PUT .../ground-tru
 from __future__ import annotations
 
 import copy
-import uuid
 from collections.abc import Iterator
 from dataclasses import dataclass
 from typing import Any
 
 import httpx
 import pytest
-from sqlalchemy import Engine, text
-from sqlalchemy.engine import make_url
 
 from app.domain.risk import GroundTruth, ground_truth_from_reference
 from app.domain.spec import SpecIndex, parse_specification
 from app.harness import InProcessCell
 from app.service import stream_of
 from app.sim.specimen import parse_specimen, reference_values
-from tests.conftest import BACKENDS, pg_server_url
 from tests.factories import spec_document, specimen_document
 from tests.http import serve_in_thread
 
@@ -90,27 +86,10 @@ def _truth(cell: InProcessCell, episode_id: str, run: dict[str, Any]) -> GroundT
     return ground_truth_from_reference(index, run["required"], reference, scanned)
 
 
-@pytest.fixture(scope="module", params=BACKENDS)
-def database(request: pytest.FixtureRequest, tmp_path_factory: pytest.TempPathFactory
-             ) -> Iterator[str | None]:
-    """A fresh database for the module: a SQLite file, or a new PostgreSQL database."""
-    if request.param == "sqlite":
-        yield None
-        return
-    admin: Engine = request.getfixturevalue("pg_admin")
-    name = f"frame_t_{uuid.uuid4().hex[:16]}"
-    with admin.connect() as conn:
-        conn.execute(text(f'CREATE DATABASE "{name}"'))
-    try:
-        yield make_url(pg_server_url()).set(database=name).render_as_string(hide_password=False)
-    finally:
-        with admin.connect() as conn:
-            conn.execute(text(f'DROP DATABASE IF EXISTS "{name}" WITH (FORCE)'))
-
-
 @pytest.fixture(scope="module")
-def ran(database: str | None, tmp_path_factory: pytest.TempPathFactory) -> Iterator[Ran]:
-    cell = InProcessCell(tmp_path_factory.mktemp("risk"), database)
+def ran(module_database_url: str | None,
+        tmp_path_factory: pytest.TempPathFactory) -> Iterator[Ran]:
+    cell = InProcessCell(tmp_path_factory.mktemp("risk"), module_database_url)
     episodes, truths = {}, {}
     for name, run in RUNS.items():
         eid = cell.start(f"WO-{name}", spec=run["spec"], specimen=run["specimen"],
