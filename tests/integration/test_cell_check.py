@@ -35,6 +35,7 @@ from app.cell.config import ArmDevice, parse_cell_config
 from app.cell.devices import DeviceReport
 from app.cli import cli
 from app.processes import free_port
+from tests.fakes.ljx import build_fake_ljx
 from tests.fakes.openpi_server import openpi_server
 from tests.fakes.segmentation_server import fake_segmenter
 from tests.fakes.xarm_controller import FakeXArm, free_loopback_host
@@ -450,11 +451,7 @@ def test_real_cameras_without_their_calibration_are_warned_about() -> None:
 @pytest.fixture(scope="module")
 def ljx_library(tmp_path_factory: pytest.TempPathFactory) -> Path:
     """The LJX8_IF fake compiled as a shared library, as a cell would hold the vendor's."""
-    out = tmp_path_factory.mktemp("ljx") / "libljx8_fake.so"
-    subprocess.run(["gcc", "-shared", "-fPIC", "-O2", "-pthread", "-Wall", "-Werror",
-                    "-o", str(out), str(REPO / "tests" / "fakes" / "ljx8_fake.c")],
-                   check=True, capture_output=True)
-    return out
+    return build_fake_ljx(tmp_path_factory.mktemp("ljx"))
 
 
 @pytest.fixture(scope="module")

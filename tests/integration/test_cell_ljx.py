@@ -10,7 +10,6 @@ as a profiler worker would load the vendor's, and its environment variables stee
 from __future__ import annotations
 
 import ctypes
-import subprocess
 import time
 from collections.abc import Iterator
 from pathlib import Path
@@ -25,8 +24,8 @@ from app.cell.ljx import LjxProfiler, TimedLjxBatch, probe
 from app.domain.metrology.ljx import ljx_height_map
 from app.domain.metrology.scan import ReturnCode
 from app.processes import free_port
+from tests.fakes.ljx import build_fake_ljx, serve_fake_ljx
 
-FAKE_SOURCE = Path(__file__).resolve().parents[1] / "fakes" / "ljx8_fake.c"
 SIM_CELL = Path(__file__).resolve().parents[2] / "specs" / "cells" / "sim.yaml"
 POINTS, X_START, X_PITCH = 800, -1_000_000, 2_500      # 0.01 µm: X from -10 mm, 25 µm pitch
 FULL_RANGE = 6_800_000                                  # the fake's LJ-X8200 head, 0.01 µm
@@ -37,10 +36,7 @@ SPECIALS = (ReturnCode.ALARM, ReturnCode.INVALID, ReturnCode.DEAD_ZONE,
 @pytest.fixture(scope="module")
 def library(tmp_path_factory: pytest.TempPathFactory) -> Path:
     """The fake compiled as a shared library."""
-    out = tmp_path_factory.mktemp("ljx") / "libljx8_fake.so"
-    subprocess.run(["gcc", "-shared", "-fPIC", "-O2", "-pthread", "-Wall", "-Werror",
-                    "-o", str(out), str(FAKE_SOURCE)], check=True, capture_output=True)
-    return out
+    return build_fake_ljx(tmp_path_factory.mktemp("ljx"))
 
 
 @pytest.fixture
@@ -60,13 +56,7 @@ def called(calls: ctypes._CFuncPtr, function: str) -> int:
 def device(library: Path, monkeypatch: pytest.MonkeyPatch) -> ProfilerDevice:
     """A profiler section whose endpoint the fake accepts."""
     port = free_port()
-    for name in ("FAKE_LJX_FAIL", "FAKE_LJX_CONTROLLER_ERRORS", "FAKE_LJX_LUMINANCE",
-                 "FAKE_LJX_HS_INTERRUPT_AFTER"):
-        monkeypatch.delenv(name, raising=False)
-    monkeypatch.setenv("FAKE_LJX_ENDPOINTS", f"127.0.0.1:{port}")
-    monkeypatch.setenv("FAKE_LJX_POINTS", str(POINTS))
-    monkeypatch.setenv("FAKE_LJX_X_START", str(X_START))
-    monkeypatch.setenv("FAKE_LJX_X_PITCH", str(X_PITCH))
+    serve_fake_ljx(monkeypatch, port, points=POINTS, x_start=X_START, x_pitch=X_PITCH)
     return ProfilerDevice(backend="ljx8000", library_path=library, host="127.0.0.1",
                           command_port=port, high_speed_port=free_port(), timeout_ms=2000)
 

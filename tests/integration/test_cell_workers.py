@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import math
 import struct
-import subprocess
 import threading
 import time
 from collections.abc import Iterator
@@ -46,13 +45,13 @@ from app.processes import free_port
 from app.workers.main import handlers_for
 from app.workers.runner import DeviceError
 from tests.cell import of_type
+from tests.fakes.ljx import build_fake_ljx, serve_fake_ljx
 from tests.fakes.openpi_server import OpenPiServer, ScriptedPolicy
 from tests.fakes.realsense import SoftwareD435i, StreamModel
 from tests.fakes.xarm_controller import FakeXArm
 
 REPO = Path(__file__).resolve().parents[2]
 SIM_CELL = REPO / "specs" / "cells" / "sim.yaml"
-LJX_SOURCE = REPO / "tests" / "fakes" / "ljx8_fake.c"
 W, H, FPS = 96, 72, 30
 STREAM = StreamModel(W, H, fx=80.5, fy=81.0, ppx=47.25, ppy=35.75)
 HORIZON = 3
@@ -359,10 +358,7 @@ def test_an_arm_fault_in_the_worker_loop_is_recorded_as_action_failed(
 
 @pytest.fixture(scope="module")
 def ljx_library(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    out = tmp_path_factory.mktemp("ljx-workers") / "libljx8_fake.so"
-    subprocess.run(["gcc", "-shared", "-fPIC", "-O2", "-pthread", "-Wall", "-Werror",
-                    "-o", str(out), str(LJX_SOURCE)], check=True, capture_output=True)
-    return out
+    return build_fake_ljx(tmp_path_factory.mktemp("ljx-workers"))
 
 
 def scan_plan(directions: int) -> AcquisitionPlan:
@@ -377,13 +373,7 @@ def scan_plan(directions: int) -> AcquisitionPlan:
 def test_scan_sweeps_the_station_and_stores_the_profilers_height_maps(
         ljx_library: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     port = free_port()
-    for name in ("FAKE_LJX_FAIL", "FAKE_LJX_CONTROLLER_ERRORS", "FAKE_LJX_LUMINANCE",
-                 "FAKE_LJX_HS_INTERRUPT_AFTER"):
-        monkeypatch.delenv(name, raising=False)
-    monkeypatch.setenv("FAKE_LJX_ENDPOINTS", f"127.0.0.1:{port}")
-    monkeypatch.setenv("FAKE_LJX_POINTS", str(POINTS))
-    monkeypatch.setenv("FAKE_LJX_X_START", str(X_START))
-    monkeypatch.setenv("FAKE_LJX_X_PITCH", str(X_PITCH))
+    serve_fake_ljx(monkeypatch, port, points=POINTS, x_start=X_START, x_pitch=X_PITCH)
     with FakeXArm(time_factor=0.3, pose=(400.0, 0.0, 450.0, 180.0, 0.0, 0.0)) as fake:
         cfg = parse_cell_config(cell_document(
             measurement_arm=arm_section(fake),
