@@ -314,3 +314,20 @@ def render_plot(report: AuditReport, name: str, fmt: Literal["svg", "png"]) -> b
         return plots.render(plots.deviation_figure(plots.deviation_rows(report.data)), fmt)
     view = next((s for s in report.scans if s.name == name), None)
     return None if view is None else plots.render(plots.height_map_figure(view), fmt)
+
+
+# ---- text both printed forms show (HTML and PDF format values identically) -------------------
+
+
+def num_text(value: float | None, digits: int = 4) -> str:
+    """A decimal value (mm, s, a score) to `digits` places, or an en dash when there is none."""
+    return "–" if value is None else f"{value:.{digits}f}"
+
+
+def limit_text(r: dict[str, Any]) -> str:
+    """A requirement's limit: `≤ upper` or `nominal ± tolerance`."""
+    if r["upper_limit_mm"] is not None:
+        return f"≤ {r['upper_limit_mm']:.4f}"
+    if r["nominal_mm"] is None or r["tolerance_mm"] is None:
+        return "–"
+    return f"{r['nominal_mm']:.4f} ± {r['tolerance_mm']:.4f}"

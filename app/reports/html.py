@@ -10,18 +10,14 @@ from __future__ import annotations
 
 import base64
 from pathlib import Path
-from typing import Any
 
 from jinja2 import Environment, FileSystemLoader, StrictUndefined, select_autoescape
 
-from app.reports.audit import AuditReport, render_plots
+from app.reports.audit import AuditReport, limit_text, num_text, render_plots
 from app.reports.plots import STATUS_COLOURS
 
 TEMPLATES = Path(__file__).resolve().parent / "templates"
 
-
-def _mm(value: float | None, digits: int = 4) -> str:
-    return "–" if value is None else f"{value:.{digits}f}"
 
 
 def _signed(value: float | None, digits: int = 2) -> str:
@@ -32,19 +28,12 @@ def _seconds(value: float | None) -> str:
     return "–" if value is None else f"{value:.2f}"
 
 
-def _limit(r: dict[str, Any]) -> str:
-    if r["upper_limit_mm"] is not None:
-        return f"≤ {r['upper_limit_mm']:.4f}"
-    if r["nominal_mm"] is None or r["tolerance_mm"] is None:
-        return "–"
-    return f"{r['nominal_mm']:.4f} ± {r['tolerance_mm']:.4f}"
-
 
 def _environment() -> Environment:
     env = Environment(loader=FileSystemLoader(TEMPLATES), autoescape=select_autoescape(
         enabled_extensions=("j2", "html"), default_for_string=True, default=True),
         undefined=StrictUndefined, trim_blocks=True, lstrip_blocks=True, keep_trailing_newline=True)
-    env.filters.update(mm=_mm, signed=_signed, seconds=_seconds, limit=_limit)
+    env.filters.update(mm=num_text, signed=_signed, seconds=_seconds, limit=limit_text)
     return env
 
 

@@ -20,7 +20,7 @@ import matplotlib
 from fpdf import FPDF
 from fpdf.fonts import FontFace
 
-from app.reports.audit import AuditReport
+from app.reports.audit import AuditReport, limit_text, num_text
 from app.reports.plots import DPI, deviation_figure, deviation_rows, height_map_figure, render
 
 FONTS = Path(matplotlib.get_data_path()) / "fonts" / "ttf"
@@ -30,16 +30,6 @@ _VERDICT_FILL = {"PASS": (232, 245, 233), "NO-PASS": (255, 235, 238),
 _PNG_DPI = 150
 
 
-def _mm(value: float | None, digits: int = 4) -> str:
-    return "–" if value is None else f"{value:.{digits}f}"
-
-
-def _limit(r: dict[str, Any]) -> str:
-    if r["upper_limit_mm"] is not None:
-        return f"≤ {r['upper_limit_mm']:.4f}"
-    if r["nominal_mm"] is None or r["tolerance_mm"] is None:
-        return "–"
-    return f"{r['nominal_mm']:.4f} ± {r['tolerance_mm']:.4f}"
 
 
 def png_height_mm(data: bytes, width_mm: float) -> float:
@@ -145,7 +135,7 @@ def _requirements(pdf: _ReportPDF, r: dict[str, Any]) -> None:
         dev = q.get("normalized_deviation")
         rejected = "; ".join(", ".join(a["failures"]) for a in q["attempts"]
                              if not a["admissible"]) or "–"
-        rows.append([q["id"], q["characteristic"], where, _limit(q), _mm(q["measured_mm"]),
+        rows.append([q["id"], q["characteristic"], where, limit_text(q), num_text(q["measured_mm"]),
                      "–" if dev is None else f"{dev:+.2f}", q["status"], rejected])
     pdf.grid(rows, (20, 22, 24, 28, 18, 13, 24, 37))
     pdf.heading("Measurement attempts and evidence provenance")
@@ -159,13 +149,13 @@ def _requirements(pdf: _ReportPDF, r: dict[str, Any]) -> None:
                      if chosen else f"{a.get('region')} / {a.get('configuration')}")
             gate = e.get("gate", {}) if chosen else {}
             rows.append([q["id"], a["scan_command_id"].rsplit(".", 1)[-1],
-                         _mm(a["value_mm"]), "admitted" if a["admissible"] else "rejected",
+                         num_text(a["value_mm"]), "admitted" if a["admissible"] else "rejected",
                          ", ".join(a["failures"]) or "–", where,
-                         f"{_mm(gate.get('score'), 3)} / {_mm(gate.get('margin'), 3)}"
+                         f"{num_text(gate.get('score'), 3)} / {num_text(gate.get('margin'), 3)}"
                          if gate else "–"])
         if "relation_of" in e:
             rows.append([q["id"], "relation of " + ", ".join(e["relation_of"]),
-                         _mm(q["measured_mm"]), "evaluated", ", ".join(e["failures"]) or "–",
+                         num_text(q["measured_mm"]), "evaluated", ", ".join(e["failures"]) or "–",
                          "–", "–"])
     pdf.grid(rows, (20, 20, 18, 16, 40, 46, 26))
     scans = {e["scan_command_id"]: e["scan_sha256"] for q in r["requirements"]
@@ -183,15 +173,15 @@ def _timeline(pdf: _ReportPDF, r: dict[str, Any]) -> None:
         if "error" in t:
             result += f" {t['error']}"
         rows.append([str(i), t["kind"], str(t["target"] or "–"), t["role"],
-                     _mm(t["duration_s"], 2), result])
+                     num_text(t["duration_s"], 2), result])
     pdf.grid(rows, (8, 30, 34, 18, 18, 78))
     pdf.heading("Correspondence decisions")
     rows = [["Round", "Decision", "Configuration", "Score", "Margin", "Runner-up", "Released",
              "Reason"]]
     for c in r["correspondence"]:
         rows.append(["–" if c.get("round") is None else str(c["round"]), c["decision"],
-                     str(c.get("configuration") or "–"), _mm(c.get("score"), 3),
-                     _mm(c.get("margin"), 3), str(c.get("runner_up") or "–"),
+                     str(c.get("configuration") or "–"), num_text(c.get("score"), 3),
+                     num_text(c.get("margin"), 3), str(c.get("runner_up") or "–"),
                      "yes" if c.get("released") else "no", str(c.get("reason") or "–")])
     if len(rows) == 1:
         rows.append(["–", "no correspondence decision", "", "", "", "", "", ""])
