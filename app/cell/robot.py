@@ -31,7 +31,8 @@ import numpy as np
 
 from app.cell.config import CellConfig, Pose
 from app.cell.devices import Arm, Camera, Frame, WorkspaceViolation
-from app.cell.openpi import OpenPiClient, build_observation, run_skill
+from app.cell.openpi import OpenPiClient
+from app.cell.skills import build_observation, run_skill
 from app.domain.episode import events as ev
 from app.ledger import BlobStore, ClaimedCommand
 from app.workers.runner import DeviceError, Handler

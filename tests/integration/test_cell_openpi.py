@@ -19,15 +19,12 @@ from app.cell.openpi import (
     MetadataMismatch,
     OpenPiClient,
     PolicyServerError,
-    SkillOutcome,
-    build_observation,
     check_metadata,
     pack,
     probe,
-    resize_with_pad,
-    run_skill,
     unpack,
 )
+from app.cell.skills import SkillOutcome, build_observation, resize_with_pad, run_skill
 from app.processes import free_port
 from tests.fakes import openpi_server as fake
 from tests.fakes.openpi_server import OpenPiServer, ScriptedPolicy, expected_chunk, openpi_server

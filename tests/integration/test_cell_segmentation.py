@@ -15,7 +15,8 @@ import pytest
 
 from app.cell.config import Homography, SegmenterDevice
 from app.cell.devices import DeviceFault, DeviceUnreachable
-from app.cell.segmentation import SegmentationClient, encode_png, probe, select_window
+from app.cell.scan_window import select_window
+from app.cell.segmentation import SegmentationClient, encode_png, probe
 from app.processes import free_port
 from tests.fakes.segmentation_server import (
     MODEL,

@@ -13,14 +13,8 @@ import numpy as np
 import pytest
 
 from app.cell.config import Homography
-from app.cell.segmentation import (
-    Mask,
-    NoScanWindow,
-    lateral_window,
-    rle_decode,
-    rle_encode,
-    select_window,
-)
+from app.cell.scan_window import NoScanWindow, lateral_window, select_window
+from app.cell.segmentation import Mask, rle_decode, rle_encode
 
 SCALE = 0.04          # mm per pixel
 ANGLE = math.radians(7.0)
