@@ -31,7 +31,8 @@ DataDir = Annotated[Path | None, typer.Option(help="data folder (default $FRAME_
 DbUrl = Annotated[str | None, typer.Option(help="ledger URL (default SQLite in the data folder)")]
 
 
-def _settings(data_dir: Path | None, database_url: str | None) -> Settings:
+def cli_settings(data_dir: Path | None, database_url: str | None) -> Settings:
+    """Settings from the environment, with the command line's data folder and ledger URL."""
     overrides: dict[str, Any] = {}
     if data_dir is not None:
         overrides["data_dir"] = data_dir
@@ -58,7 +59,7 @@ def serve(host: str = "127.0.0.1", port: int = 8000, data_dir: DataDir = None,
     from app.api.app import create_app
     from app.observability import configure_logging
 
-    settings = _settings(data_dir, database_url)
+    settings = cli_settings(data_dir, database_url)
     if log_format is not None:
         settings = settings.model_copy(update={"log_format": log_format})
     configure_logging(settings.log_format, settings.log_level)
@@ -84,14 +85,14 @@ def worker(role: Annotated[str, typer.Option(help="robot | profiler | model")],
 
     if role not in ROLES:
         raise typer.BadParameter(f"role must be one of {', '.join(ROLES)}", param_hint="--role")
-    settings = _settings(data_dir, database_url)
+    settings = cli_settings(data_dir, database_url)
     if log_format is not None:
         settings = settings.model_copy(update={"log_format": log_format})
     cell_path = cell or settings.cell_config
     if cell_path is not None and backend != "sim":
         raise typer.BadParameter("the cell configuration chooses every device's backend; "
                                  "drop --backend", param_hint="--backend")
-    cell_config = _cell_config(cell_path) if cell_path is not None else None
+    cell_config = cli_cell_config(cell_path) if cell_path is not None else None
     try:
         run_worker(role, bootstrap(settings), backend, cell_config=cell_config)
     except ValueError as exc:
@@ -105,7 +106,7 @@ def sim_place(serial: str, specimen: Path, spec: Path, configuration: str, seed:
     """Put a part (a specimen of a specification) into the simulated cell."""
     from app.sim.world import SimFaults, SimWorld, new_part
 
-    settings = _settings(data_dir, None)
+    settings = cli_settings(data_dir, None)
     part = new_part(serial, _load(spec), _load(specimen), configuration, seed,
                     SimFaults.model_validate_json(faults))
     SimWorld(settings.world_path).place(part)
@@ -115,7 +116,7 @@ def sim_place(serial: str, specimen: Path, spec: Path, configuration: str, seed:
 @ledger_cli.command("verify")
 def ledger_verify(data_dir: DataDir = None, database_url: DbUrl = None) -> None:
     """Re-check the hash chain, stream versions and every blob; exit 1 on any problem."""
-    c = bootstrap(_settings(data_dir, database_url))
+    c = bootstrap(cli_settings(data_dir, database_url))
     try:
         report = c.ledger.verify(c.blobs)
     finally:
@@ -134,7 +135,7 @@ def replay(episode_id: str, data_dir: DataDir = None, database_url: DbUrl = None
     """Re-derive every decision and measurement of an episode from its inputs and blobs."""
     from app.domain.episode.replay import replay as run_replay
 
-    c = bootstrap(_settings(data_dir, database_url))
+    c = bootstrap(cli_settings(data_dir, database_url))
     try:
         ep = c.service.read(episode_id)
         assert ep.state.order is not None
@@ -281,7 +282,7 @@ def keys_create(
     """Issue a key (the first admin key is made this way) and print its token once."""
     from app.access import LOCAL_OPERATOR, AccessService, KeyInvalid
 
-    container = bootstrap(_settings(data_dir, database_url))
+    container = bootstrap(cli_settings(data_dir, database_url))
     try:
         key, token = AccessService(container.ledger).issue(role, label, LOCAL_OPERATOR)
     except KeyInvalid as exc:
@@ -297,7 +298,7 @@ def keys_list(data_dir: DataDir = None, database_url: DbUrl = None) -> None:
     """Every key ever issued (never their secrets)."""
     from app.access import AccessService
 
-    container = bootstrap(_settings(data_dir, database_url))
+    container = bootstrap(cli_settings(data_dir, database_url))
     try:
         for k in AccessService(container.ledger).list():
             state = ("active" if k.active else
@@ -313,7 +314,7 @@ def keys_revoke(key_id: str, data_dir: DataDir = None, database_url: DbUrl = Non
     """Revoke a key; it stops working at once."""
     from app.access import LOCAL_OPERATOR, AccessService, KeyNotFound
 
-    container = bootstrap(_settings(data_dir, database_url))
+    container = bootstrap(cli_settings(data_dir, database_url))
     try:
         AccessService(container.ledger).revoke(key_id, LOCAL_OPERATOR)
     except KeyNotFound:
@@ -345,7 +346,7 @@ def report_cmd(
     if fmt not in REPORT_FORMATS:
         raise typer.BadParameter(f"format must be one of {', '.join(REPORT_FORMATS)}",
                                  param_hint="--format")
-    c = bootstrap(_settings(data_dir, database_url))
+    c = bootstrap(cli_settings(data_dir, database_url))
     try:
         ep = c.service.read(episode_id)
         if ep.state.order is None:
@@ -389,7 +390,7 @@ def report_cmd(
 CellConfigArg = Annotated[Path, typer.Argument(help="cell configuration (frame-cell/1 YAML)")]
 
 
-def _cell_config(path: Path) -> Any:
+def cli_cell_config(path: Path) -> Any:
     """The validated cell config, or exit 2 with each bad YAML path on its own stderr line."""
     from app.cell.config import CellConfigInvalid, load_cell_config
 
@@ -425,7 +426,7 @@ def cell_check(
         render_table,
     )
 
-    cfg = _cell_config(config)
+    cfg = cli_cell_config(config)
     # device SDKs print to stdout (xarm-python-sdk's version banners): keep it the report's
     with contextlib.redirect_stdout(sys.stderr):
         reports = check_cell(cfg, timeout_s=timeout, look_views=look_views_of(specs))
@@ -449,7 +450,7 @@ def cell_show(config: CellConfigArg) -> None:
     from app.cell.check import endpoint
     from app.cell.config import Devices
 
-    cfg = _cell_config(config)
+    cfg = cli_cell_config(config)
     rows = [("DEVICE", "BACKEND", "ENDPOINT")] + [
         (name, getattr(cfg.devices, name).backend, endpoint(getattr(cfg.devices, name)))
         for name in Devices.model_fields]

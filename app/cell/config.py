@@ -21,6 +21,8 @@ import numpy as np
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
+from app.domain.episode.steps import SORT_BIN
+
 Identifier = str
 
 
@@ -99,12 +101,26 @@ class ProfilerDevice(_Strict):
     head: Literal["LJ-X8020", "LJ-X8060", "LJ-X8080", "LJ-X8200", "LJ-X8400", "LJ-X8900"] = (
         "LJ-X8200")
     timeout_ms: int = Field(default=5000, gt=0, le=60000)
+    # the head's selectable Z ranges as (range mm, highest sampling frequency Hz in it), full
+    # range first, from its manual; built in for the LJ-X8200, required for any other head
+    z_ranges: tuple[tuple[float, float], ...] | None = None
 
     @model_validator(mode="after")
     def _library(self) -> ProfilerDevice:
         if self.backend == "ljx8000" and self.library_path is None:
             raise ValueError("library_path: the ljx8000 backend needs the path of the vendor's "
                              "LJX8_IF library (your licensed copy; it is not shipped)")
+        pairs = self.z_ranges
+        if pairs is not None:
+            ranges = [r for r, _ in pairs]
+            if (not pairs or any(r <= 0 or f <= 0 for r, f in pairs)
+                    or any(a <= b for a, b in zip(ranges, ranges[1:], strict=False))):
+                raise ValueError("z_ranges: each (range mm, max Hz) is positive, listed full "
+                                 "range first, each range smaller than the one before")
+        if self.backend == "ljx8000" and pairs is None and self.head != "LJ-X8200":
+            raise ValueError(f"z_ranges: give the {self.head}'s selectable Z ranges as (range "
+                             "mm, max sampling Hz) pairs, full range first, from its manual; "
+                             "only the LJ-X8200's are built in")
         return self
 
 
@@ -117,6 +133,10 @@ class CameraDevice(_Strict):
     height: int = Field(default=720, ge=48, le=4096)
     fps: int = Field(default=30, ge=1, le=90)
     capture_timeout_s: float = Field(default=2.0, gt=0, le=60)
+    # LOOK with the wrist camera: wait this long after the arm stops, then drop this many
+    # frames (the pipeline may still hold frames exposed during the motion)
+    settle_s: float = Field(default=0.3, ge=0, le=10)
+    flush_frames: int = Field(default=1, ge=0, le=30)
 
 
 class VlaDevice(_Strict):
@@ -265,9 +285,14 @@ class ScanStation(_Strict):
     start: Pose
     end: Pose
     sweep_axis: Literal["x", "y", "-x", "-y"] = "y"
-    # calibrated at the station: the region-frame w of the head's Z = 0 and u of its X = 0
+    # calibrated at the station: the region-frame w of the head's Z = 0, and how far the
+    # head's X = 0 lies from the TCP along +u (app/cell/profiler.py)
     z_offset_mm: float = 0.0
     u_offset_mm: float = 0.0
+    # the measurement arm's pose reads during a sweep, and the window their log is smoothed
+    # over (app/cell/pose_log.py; 0 = as read)
+    pose_log_hz: float = Field(default=100.0, gt=0, le=1000)
+    pose_smoothing_s: float = Field(default=0.04, ge=0, le=1)
 
     @model_validator(mode="after")
     def _along_axis(self) -> ScanStation:
@@ -287,14 +312,15 @@ class Poses(_Strict):
 
     look: dict[str, dict[str, Pose]]      # family -> view id -> manipulator pose
     scan: ScanStation
-    bins: dict[Literal["pass", "no_pass", "manual_review"], Pose]
+    bins: dict[Literal["pass", "no_pass", "review"], Pose]   # SORT_BIN's bins, every one
     home_manipulator: Pose
     home_measurement: Pose
 
     @field_validator("bins")
     @classmethod
-    def _both_bins(cls, v: dict[str, Pose]) -> dict[str, Pose]:
-        missing = [b for b in ("pass", "no_pass") if b not in v]
+    def _every_bin(cls, v: dict[str, Pose]) -> dict[str, Pose]:
+        # an episode sorts its part into one of these by outcome (UNRESOLVED -> review)
+        missing = [b for b in dict.fromkeys(SORT_BIN.values()) if b not in v]
         if missing:
             raise ValueError(f"the {' and '.join(missing)} bin pose is missing")
         return v

@@ -272,7 +272,8 @@ class LjxProfiler:
         self.name, self.cfg, self.program = name, cfg, program
         self.library_path: Path = cfg.library_path
         # (range mm, f_max Hz), full range first; the config knows them only for the LJ-X8200
-        self.z_ranges = z_ranges or (LJX8200_RANGES if cfg.head == "LJ-X8200" else None)
+        self.z_ranges = z_ranges or cfg.z_ranges or (
+            LJX8200_RANGES if cfg.head == "LJ-X8200" else None)
         self.endpoint = f"{cfg.host}:{cfg.command_port}"
         self._library: LjxLibrary | None = None
         self._eth = EthernetConfig()

@@ -1,27 +1,33 @@
 """The profiler role on real hardware: SCAN sweeps the LJ-X8000 over the scan station with the
 measurement arm and stores each sweep as a `frame-scan` height map with its pose log.
 
-Region frame -> station: the acquisition plan's patch runs along v from `patch_v_mm[0]` to
-`patch_v_mm[1]` (plus `lead_mm` of run-up and run-out on each side). The part lies on the scan
-station with the centre of that patch under the midpoint of `poses.scan.start`/`end`, and v runs
-along `poses.scan.sweep_axis`; so the TCP is at `M + a (v - v_mid)` (M the station midpoint, a the
-axis unit vector, v_mid the patch centre), at the station start's height and orientation. A sweep
-longer than the station (start to end) is refused before anything moves.
+Region frame -> station. The manipulator presents the part with the scanned face centred on the
+scan station: the face's centre (u_c, v_c) = (size_u / 2, size_v / 2) (its region's extent in
+the specification) lies under the midpoint M of `poses.scan.start`/`end`, v runs along
+`poses.scan.sweep_axis` (unit a) and u across it (unit b, so that u, v and the table normal are
+right-handed). This is the convention the simulated cell places parts by (about the face centre,
+with a small as-placed deviation the measurement finds in the datum frame). The head's X = 0
+lies `u_offset_mm` from the TCP along +u (calibrated at the station). For a patch
+[u0, u1] x [v0, v1] the arm centres the head over the patch laterally, u_h = (u0 + u1) / 2, and
+sweeps v: the TCP is at `M + a (v - v_c) + b (u_h - u_offset - u_c)`, at the station start's
+height and orientation. A sweep that leaves the station (start to end) is refused before
+anything moves. Profile column j is at u = u_h + X_j; only the columns over [u0, u1] are kept.
 
-One sweep: approach its start at the arm's own speed, start the profiler's high-speed stream and
-a thread logging the arm's pose (~50 Hz, host monotonic clock, the clock the profiler callbacks
-are stamped with), move to the sweep's end at the plan's v_s, stop both. The profiler streams
-from before the arm starts until after it stops, so only the profiles whose logged v lies inside
-the patch are kept: the map's commanded grid starts at `patch_v_mm[0]`, and its `row_time_s` and
-the pose log let the measurement place each kept row at its true v (`sweep.synchronize_sweep`).
-A two-direction plan sweeps back the same way. Faults from the arm or the profiler propagate
-(the worker records ActionFailed); the stream and the pose log are stopped first.
+One sweep: approach its start at the arm's own speed, start the profiler's high-speed stream
+and a thread logging the arm's pose (`PoseLog`: host monotonic clock, the clock the profiler
+callbacks are stamped with; cleaned of stamp noise when it ends), move to the sweep's end at
+the plan's v_s, stop both. The profiler streams from before the arm starts until after it
+stops, so only the profiles whose logged v lies inside the patch are kept: the map's commanded
+grid starts at `patch_v_mm[0]`, and its `row_time_s` and the pose log let the measurement place
+each kept row at its true v (`sweep.synchronize_sweep`). A two-direction plan sweeps back the
+same way. Faults from the arm or the profiler propagate (the worker records ActionFailed); the
+stream and the pose log are stopped first.
 """
 
 from __future__ import annotations
 
-import threading
 import time
+from collections.abc import Callable
 from contextlib import suppress
 from dataclasses import replace
 from typing import Any
@@ -31,10 +37,11 @@ import numpy as np
 from app.cell.config import CellConfig, Pose
 from app.cell.devices import Arm, DeviceFault
 from app.cell.ljx import LjxProfiler, TimedLjxBatch
+from app.cell.pose_log import PoseLog
 from app.domain.acquisition import AcquisitionPlan
 from app.domain.episode import events as ev
 from app.domain.episode.measurement import plan_from_dict
-from app.domain.metrology.ljx import ljx_height_map
+from app.domain.metrology.ljx import UNIT_MM, ljx_height_map
 from app.domain.metrology.scan import HeightMap, scan_to_bytes
 from app.ledger import BlobStore, ClaimedCommand
 from app.workers.runner import DeviceError, Handler
@@ -42,69 +49,32 @@ from app.workers.runner import DeviceError, Handler
 AXES = {"x": (1.0, 0.0), "-x": (-1.0, 0.0), "y": (0.0, 1.0), "-y": (0.0, -1.0)}
 
 
-class PoseLog:
-    """A daemon thread sampling `arm.position()` into (host time s, v mm) pairs until stopped.
-
-    Each sample is stamped at the midpoint of its request; a failed read ends the log and is
-    re-raised by `stop()`.
-    """
-
-    def __init__(self, arm: Arm, to_v: Any, hz: float = 50.0) -> None:
-        if hz <= 0:
-            raise ValueError("the pose log rate must be positive")
-        self.arm, self.to_v, self.period = arm, to_v, 1.0 / hz
-        self.times: list[float] = []
-        self.v: list[float] = []
-        self._stop = threading.Event()
-        self._error: BaseException | None = None
-        self._thread = threading.Thread(target=self._run, name=f"pose-log-{arm.name}",
-                                        daemon=True)
-
-    def start(self) -> PoseLog:
-        """Take the first sample now, then keep sampling from the thread."""
-        self._sample()
-        self._thread.start()
-        return self
-
-    def _sample(self) -> None:
-        before = time.monotonic()
-        pose = self.arm.position()
-        stamp = 0.5 * (before + time.monotonic())
-        if not self.times or stamp > self.times[-1]:
-            self.times.append(stamp)
-            self.v.append(float(self.to_v(pose)))
-
-    def _run(self) -> None:
-        while not self._stop.wait(self.period):
-            try:
-                self._sample()
-            except BaseException as exc:  # re-raised in stop(): the sweep then fails
-                self._error = exc
-                return
-
-    def stop(self) -> tuple[np.ndarray, np.ndarray]:
-        """End the log after one last sample; ((K,) times s, (K,) v mm)."""
-        self._stop.set()
-        self._thread.join()
-        if self._error is not None:
-            raise self._error
-        self._sample()
-        return np.array(self.times, dtype=np.float64), np.array(self.v, dtype=np.float64)
+def cross_axis(axis: np.ndarray) -> np.ndarray:
+    """The table direction of +u for sweep (v) direction `axis`: u x v = +z."""
+    return np.array([axis[1], -axis[0]])
 
 
 class CellProfiler:
     """The measurement arm and the LJ-X8000 behind the SCAN command."""
 
     def __init__(self, cfg: CellConfig, arm: Arm, ljx: LjxProfiler, blobs: BlobStore, *,
+                 face_centre: Callable[[str, str], tuple[float, float]],
                  z_offset_mm: float = 0.0, u_offset_mm: float = 0.0,
-                 pose_log_hz: float = 50.0) -> None:
-        """`z_offset_mm` / `u_offset_mm`: the calibrated region-frame w of the head's Z = 0 and
-        u of its X = 0 at the scan station (see `ljx_height_map`)."""
+                 pose_log_hz: float = 100.0, pose_smoothing_s: float = 0.04) -> None:
+        """`face_centre(specification, region)` is the region's centre (u_c, v_c) in its frame
+        (the catalogue's region extent, in production); `z_offset_mm`: the calibrated
+        region-frame w of the head's Z = 0; `u_offset_mm`: the head's X = 0 from the TCP along
+        +u; `pose_log_hz` / `pose_smoothing_s`: how often the arm's pose is read during a
+        sweep, and the window its log is smoothed over (app/cell/pose_log.py)."""
+        if pose_log_hz <= 0:
+            raise ValueError("the pose log rate must be positive")
         self.cfg, self.arm, self.ljx, self.blobs = cfg, arm, ljx, blobs
+        self.face_centre = face_centre
         self.z_offset_mm, self.u_offset_mm = z_offset_mm, u_offset_mm
-        self.pose_log_hz = pose_log_hz
+        self.pose_log_hz, self.pose_smoothing_s = pose_log_hz, pose_smoothing_s
         station = cfg.poses.scan
         self.axis = np.array(AXES[station.sweep_axis])
+        self.cross = cross_axis(self.axis)
         self.mid = 0.5 * (np.array([station.start.x, station.start.y])
                           + np.array([station.end.x, station.end.y]))
         self.station_length = float(np.hypot(station.end.x - station.start.x,
@@ -123,16 +93,22 @@ class CellProfiler:
 
     # ---- geometry -------------------------------------------------------------------------
 
-    def pose_at(self, v_mm: float, plan: AcquisitionPlan) -> Pose:
-        """The TCP pose over region-frame v (mm) of the plan's patch."""
-        v_mid = 0.5 * (plan.patch_v_mm[0] + plan.patch_v_mm[1])
-        x, y = self.mid + self.axis * (v_mm - v_mid)
+    @staticmethod
+    def head_u(plan: AcquisitionPlan) -> float:
+        """Region-frame u of the head's X = 0 during the plan's sweeps: the patch's centre."""
+        return 0.5 * (plan.patch_u_mm[0] + plan.patch_u_mm[1])
+
+    def pose_at(self, v_mm: float, plan: AcquisitionPlan, centre: tuple[float, float]) -> Pose:
+        """The TCP pose with the head over region-frame (head_u(plan), v_mm) of a face whose
+        centre `centre` (u_c, v_c) lies at the station midpoint."""
+        u_c, v_c = centre
+        x, y = (self.mid + self.axis * (v_mm - v_c)
+                + self.cross * (self.head_u(plan) - self.u_offset_mm - u_c))
         return self.cfg.poses.scan.start.model_copy(update={"x": float(x), "y": float(y)})
 
-    def v_of(self, pose: Pose, plan: AcquisitionPlan) -> float:
+    def v_of(self, pose: Pose, centre: tuple[float, float]) -> float:
         """Region-frame v (mm) of a TCP pose: its offset along the sweep axis."""
-        v_mid = 0.5 * (plan.patch_v_mm[0] + plan.patch_v_mm[1])
-        return v_mid + float(np.dot(np.array([pose.x, pose.y]) - self.mid, self.axis))
+        return centre[1] + float(np.dot(np.array([pose.x, pose.y]) - self.mid, self.axis))
 
     # ---- SCAN -----------------------------------------------------------------------------
 
@@ -140,12 +116,16 @@ class CellProfiler:
         """Sweep the planned patch (twice for a two-direction plan) and store the height maps."""
         p = cmd.payload
         plan = plan_from_dict(p["plan"])
+        centre = self.face_centre(p["specification"], p["region"])
         v0, v1 = plan.patch_v_mm
-        length = v1 - v0 + 2 * plan.lead_mm
-        if length > self.station_length + 1e-6:
-            raise DeviceError(f"the sweep of {length:.1f} mm (patch {v0:g}..{v1:g} mm plus "
-                              f"{plan.lead_mm:g} mm lead each side) is longer than the scan "
-                              f"station's {self.station_length:.1f} mm (poses.scan)")
+        half = 0.5 * self.station_length + 1e-6
+        reach = max(abs(v0 - plan.lead_mm - centre[1]), abs(v1 + plan.lead_mm - centre[1]))
+        if reach > half:
+            raise DeviceError(f"the sweep over v {v0 - plan.lead_mm:g}..{v1 + plan.lead_mm:g} "
+                              f"mm (patch {v0:g}..{v1:g} mm plus {plan.lead_mm:g} mm lead) "
+                              f"reaches {reach:.1f} mm from the face centre v = "
+                              f"{centre[1]:g} mm; the scan station (poses.scan) reaches "
+                              f"{0.5 * self.station_length:.1f} mm either side of its midpoint")
         started = time.monotonic()
         self.ljx.open()
         held = self.ljx.configure(plan.window.center_mm, plan.window.range_mm, plan.f_s_hz,
@@ -153,7 +133,7 @@ class CellProfiler:
         maps: list[HeightMap] = []
         sweeps: list[dict[str, Any]] = []
         for direction in (1, -1)[:plan.directions]:
-            hm, info = self._sweep(plan, p["region"], direction)
+            hm, info = self._sweep(plan, p["region"], centre, direction)
             maps.append(hm)
             sweeps.append(info)
         # The file names what was asked, not which command asked (as the simulated profiler).
@@ -168,43 +148,62 @@ class CellProfiler:
                                shape=maps[0].shape, backend=self.backend,
                                duration_s=round(time.monotonic() - started, 3), provenance=prov)
 
-    def _sweep(self, plan: AcquisitionPlan, region: str, direction: int
-               ) -> tuple[HeightMap, dict[str, Any]]:
+    def _sweep(self, plan: AcquisitionPlan, region: str, centre: tuple[float, float],
+               direction: int) -> tuple[HeightMap, dict[str, Any]]:
         v0, v1 = plan.patch_v_mm
         ends = (v0 - plan.lead_mm, v1 + plan.lead_mm)
         first, last = (ends if direction == 1 else ends[::-1])
-        start, end = self.pose_at(first, plan), self.pose_at(last, plan)
+        start, end = self.pose_at(first, plan, centre), self.pose_at(last, plan, centre)
         self.arm.move_to(start)
-        log = PoseLog(self.arm, lambda pose: self.v_of(pose, plan), self.pose_log_hz).start()
-        streaming = False
+        log = PoseLog(self.arm, lambda pose: self.v_of(pose, centre), self.pose_log_hz,
+                      self.pose_smoothing_s).start()
+        streaming, logging = False, True
         try:
             self.ljx.start_high_speed()
             streaming = True
             self.arm.move_to(end, speed_mm_s=plan.v_s_mm_s)
+            # the log ends with the motion: the stream may take a while to hand over the
+            # profiles it measured, and a log with a long still tail fits the motion worse
+            logging = False
+            times, vs = log.stop(self._steady(plan, ends))
             streaming = False
             batch = self.ljx.stop_high_speed()
         finally:
             if streaming:
                 with suppress(DeviceFault):   # the motion's own fault is the one to report
                     self.ljx.stop_high_speed()
-            times, vs = log.stop()
+            if logging:
+                with suppress(Exception):     # likewise: the motion's fault is reported
+                    log.stop()
         kept = self._over_patch(batch, times, vs, plan, direction)
         t0 = batch.first_trigger_s(plan.f_s_hz)
         tc = batch.trigger_count.astype(np.int64)
-        sub = _rows(batch, kept)
+        u_head = self.head_u(plan)
+        sub = _columns(_rows(batch, kept), u_head, plan.patch_u_mm, self.ljx.name)
         first_trigger = t0 + (int(tc[kept.start]) - int(tc[0])) / plan.f_s_hz
         hm = ljx_height_map(sub, pitch_v_mm=plan.pitch_v_mm, origin_v_mm=v0,
                             z_center_mm=plan.window.center_mm, z_range_mm=plan.window.range_mm,
                             region_id=region, calibration_id=self.cfg.cell_id,
                             direction=direction, z_offset_mm=self.z_offset_mm,
-                            u_offset_mm=self.u_offset_mm, trigger_hz=plan.f_s_hz,
+                            u_offset_mm=u_head, trigger_hz=plan.f_s_hz,
                             first_trigger_s=first_trigger)
         hm = replace(hm, pose_time_s=times, pose_v_mm=vs)
         info = {"direction": direction, "start": start.model_dump(), "end": end.model_dump(),
+                "head_u_mm": u_head, "columns_kept": int(sub.height_raw.shape[1]),
                 "v_s_mm_s": plan.v_s_mm_s, "profiles_received": int(len(tc)),
                 "profiles_kept": kept.stop - kept.start,
-                "first_trigger_count": int(tc[kept.start]), "pose_samples": int(len(times))}
+                "first_trigger_count": int(tc[kept.start]), "pose_samples": int(len(times)),
+                "pose_samples_dropped": log.dropped, "pose_samples_trimmed": log.trimmed}
         return hm, info
+
+    def _steady(self, plan: AcquisitionPlan, ends: tuple[float, float]) -> tuple[float, float]:
+        """The stretch of v the sweep crosses at its commanded speed: its ends less the
+        distance the arm needs to reach v_s at its configured acceleration (and a millimetre),
+        but never cutting into the patch."""
+        accel = self.cfg.devices.measurement_arm.acc_mm_s2
+        ramp = plan.v_s_mm_s ** 2 / (2 * accel) + 1.0
+        margin = min(ramp, max(0.0, plan.lead_mm - 0.5))
+        return ends[0] + margin, ends[1] - margin
 
     def _over_patch(self, batch: TimedLjxBatch, times: np.ndarray, vs: np.ndarray,
                     plan: AcquisitionPlan, direction: int) -> slice:
@@ -222,6 +221,23 @@ class CellProfiler:
                                              f"while the arm crossed the patch "
                                              f"{plan.patch_v_mm[0]:g}..{plan.patch_v_mm[1]:g} mm")
         return slice(int(idx[0]), int(idx[-1]) + 1)
+
+
+def _columns(batch: TimedLjxBatch, u_head: float, patch_u: tuple[float, float],
+             device: str) -> TimedLjxBatch:
+    """The batch restricted to the profile columns over the patch's u range (the head's field
+    of view is wider than most patches); DeviceFault if fewer than two columns fall in it."""
+    x = u_head + (batch.x_start + batch.x_pitch * np.arange(batch.height_raw.shape[1])) * UNIT_MM
+    tol = 1e-6 + 1e-9 * abs(u_head)
+    idx = np.flatnonzero((x >= patch_u[0] - tol) & (x <= patch_u[1] + tol))
+    if len(idx) < 2:
+        raise DeviceFault(device, f"the profile spans u {x[0]:g}..{x[-1]:g} mm, which does not "
+                                  f"cover the patch u {patch_u[0]:g}..{patch_u[1]:g} mm")
+    cols = slice(int(idx[0]), int(idx[-1]) + 1)
+    lum = batch.luminance
+    return replace(batch, height_raw=batch.height_raw[:, cols],
+                   luminance=None if lum is None else lum[:, cols],
+                   x_start=int(batch.x_start + batch.x_pitch * cols.start))
 
 
 def _rows(batch: TimedLjxBatch, rows: slice) -> TimedLjxBatch:

@@ -19,8 +19,8 @@ ActionFailed, and the next command tries to connect again.
 from __future__ import annotations
 
 import threading
-from collections.abc import Callable
-from typing import TYPE_CHECKING
+from collections.abc import Callable, Mapping
+from typing import TYPE_CHECKING, Any
 
 from app.cell.config import ArmDevice, CameraDevice, CellConfig, Pose
 from app.cell.devices import Arm, Camera, DeviceUnreachable, Frame
@@ -120,12 +120,14 @@ class OnDemandCamera:
             camera.close()
 
 
-def realsense(name: str, cfg: CameraDevice) -> OnDemandCamera:
-    """A RealSense camera that starts streaming on its first capture."""
+def realsense(name: str, cfg: CameraDevice, device: Any | None = None) -> OnDemandCamera:
+    """A RealSense camera that starts streaming on its first capture; `device` (an `rs.device`
+    already opened, such as a software or playback device) is used instead of the one found by
+    serial."""
     def open_camera() -> Camera:
         from app.cell.realsense import RealSenseCamera
 
-        return RealSenseCamera(name, cfg)
+        return RealSenseCamera(name, cfg, device=device)
     return OnDemandCamera(name, open_camera)
 
 
@@ -144,8 +146,19 @@ def _check_role(role: str, cell: CellConfig) -> bool:
     return bool(real)
 
 
-def cell_handlers(role: str, cell: CellConfig, container: Container) -> dict[str, Handler]:
-    """The handlers of a role on the cell's configured backends (connecting nothing yet)."""
+def cell_handlers(role: str, cell: CellConfig, container: Container, *,
+                  camera_devices: Mapping[str, Any] | None = None) -> dict[str, Handler]:
+    """The handlers of a role on the cell's configured backends (connecting nothing yet).
+
+    `camera_devices` maps a camera's name (`wrist_camera`, `top_camera`) to an `rs.device` to
+    stream from instead of looking it up by serial: librealsense does not list software or
+    playback devices, so a process that feeds one hands it in here.
+    """
+    devices = dict(camera_devices or {})
+    unknown = sorted(set(devices) - {"wrist_camera", "top_camera"})
+    if unknown:
+        raise ValueError(f"camera_devices names {', '.join(unknown)}; the cameras are "
+                         "wrist_camera and top_camera")
     if role not in ROLE_DEVICES:
         from app.workers.main import handlers_for
 
@@ -160,20 +173,33 @@ def cell_handlers(role: str, cell: CellConfig, container: Container) -> dict[str
         from app.cell.robot import CellRobot
 
         uses_top = "top" in d.vla.image_keys.values()
-        top = realsense("top_camera", d.top_camera) if uses_top else None
+        top = realsense("top_camera", d.top_camera, devices.get("top_camera")) \
+            if uses_top else None
         catalog = container.catalog
         return CellRobot(cell, OnDemandArm("manipulator", d.manipulator),
-                         realsense("wrist_camera", d.wrist_camera), top,
+                         realsense("wrist_camera", d.wrist_camera, devices.get("wrist_camera")),
+                         top,
                          OpenPiClient(d.vla, name="vla"), container.blobs,
-                         family_of=lambda rev: catalog.get(rev).spec.family).handlers()
+                         family_of=lambda rev: catalog.get(rev).spec.family,
+                         settle_s=d.wrist_camera.settle_s,
+                         flush_frames=d.wrist_camera.flush_frames).handlers()
     if role == "profiler":
         from app.cell.ljx import LjxProfiler
         from app.cell.profiler import CellProfiler
 
+        catalog = container.catalog
+
+        def face_centre(revision: str, region: str) -> tuple[float, float]:
+            r = catalog.index(revision).regions[region]
+            return 0.5 * r.size_u_mm, 0.5 * r.size_v_mm
+
         return CellProfiler(cell, OnDemandArm("measurement_arm", d.measurement_arm),
                             LjxProfiler("profiler", d.profiler), container.blobs,
+                            face_centre=face_centre,
                             z_offset_mm=cell.poses.scan.z_offset_mm,
-                            u_offset_mm=cell.poses.scan.u_offset_mm).handlers()
+                            u_offset_mm=cell.poses.scan.u_offset_mm,
+                            pose_log_hz=cell.poses.scan.pose_log_hz,
+                            pose_smoothing_s=cell.poses.scan.pose_smoothing_s).handlers()
     from app.workers.vlm import VlmModels
 
     return VlmModels.from_device(d.vlm, container.blobs, container.catalog).handlers()

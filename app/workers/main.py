@@ -5,6 +5,8 @@ from __future__ import annotations
 import logging
 import os
 import socket
+from collections.abc import Mapping
+from typing import Any
 
 from app.bootstrap import Container
 from app.cell.config import CellConfig
@@ -23,14 +25,18 @@ ROLES = ("robot", "profiler", "model", "notifier")
 
 
 def handlers_for(role: str, container: Container, backend: str = "sim",
-                 cell_config: CellConfig | None = None) -> dict[str, Handler]:
+                 cell_config: CellConfig | None = None,
+                 camera_devices: Mapping[str, Any] | None = None) -> dict[str, Handler]:
     """The handlers of a role on a backend: `sim` for every role, `openai` for the model role;
-    with a cell configuration, on the backends it names per device."""
+    with a cell configuration, on the backends it names per device (`camera_devices`: see
+    `cell_handlers`)."""
     if cell_config is not None:
         if backend != "sim":
             raise ValueError(f"backend '{backend}' and a cell configuration both choose the "
                              "backends; give only the cell configuration")
-        return cell_handlers(role, cell_config, container)
+        return cell_handlers(role, cell_config, container, camera_devices=camera_devices)
+    if camera_devices:
+        raise ValueError("camera_devices need a cell configuration that names the cameras")
     if role == "model" and backend == "openai":
         return VlmModels.from_settings(container.settings, container.blobs,
                                        container.catalog).handlers()
@@ -51,8 +57,8 @@ def handlers_for(role: str, container: Container, backend: str = "sim",
 
 
 def build_worker(role: str, container: Container, backend: str = "sim",
-                 worker_id: str | None = None, cell_config: CellConfig | None = None
-                 ) -> Worker | Notifier:
+                 worker_id: str | None = None, cell_config: CellConfig | None = None,
+                 camera_devices: Mapping[str, Any] | None = None) -> Worker | Notifier:
     """A ready-to-run worker for one role (the notifier delivers MES callbacks over HTTP)."""
     wid = worker_id or f"{role}@{socket.gethostname()}:{os.getpid()}"
     settings = container.settings
@@ -67,17 +73,19 @@ def build_worker(role: str, container: Container, backend: str = "sim",
                         concurrency=settings.callback_concurrency,
                         heartbeat_seconds=settings.heartbeat_seconds)
     return Worker(role, wid, container.ledger, container.service,
-                  handlers_for(role, container, backend, cell_config),
+                  handlers_for(role, container, backend, cell_config, camera_devices),
                   lease_seconds=container.settings.lease_seconds,
                   poll_seconds=container.settings.poll_seconds,
                   heartbeat_seconds=container.settings.heartbeat_seconds)
 
 
 def run_worker(role: str, container: Container, backend: str = "sim",
-               cell_config: CellConfig | None = None) -> None:
+               cell_config: CellConfig | None = None,
+               camera_devices: Mapping[str, Any] | None = None) -> None:
     """Run a worker in this process until SIGTERM/SIGINT."""
     configure_logging(container.settings.log_format, container.settings.log_level)
-    worker = build_worker(role, container, backend, cell_config=cell_config)
+    worker = build_worker(role, container, backend, cell_config=cell_config,
+                          camera_devices=camera_devices)
     worker.install_signal_handlers()
     try:
         worker.run()

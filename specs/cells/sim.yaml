@@ -30,7 +30,7 @@ poses:
   bins:
     pass: {x: 250, y: 300, z: 200}
     no_pass: {x: 250, y: -300, z: 200}
-    manual_review: {x: 200, y: 350, z: 200}
+    review: {x: 200, y: 350, z: 200}
   look:
     cube:
       look_top: {x: 400, y: 0, z: 450}

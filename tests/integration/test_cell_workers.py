@@ -14,6 +14,7 @@ import struct
 import threading
 import time
 from collections.abc import Iterator
+from dataclasses import replace
 from datetime import UTC, datetime
 from pathlib import Path
 from typing import Any
@@ -385,9 +386,10 @@ def test_scan_sweeps_the_station_and_stores_the_profilers_height_maps(
         ljx = LjxProfiler("profiler", cfg.devices.profiler)
         plan = scan_plan(directions=2)
         try:
-            event = CellProfiler(cfg, arm, ljx, blobs, pose_log_hz=100.0).scan(
+            event = CellProfiler(cfg, arm, ljx, blobs, face_centre=lambda rev, region: (0, 0),
+                                 pose_log_hz=100.0).scan(
                 claimed("Scan", {"region": "top", "plan": plan_to_dict(plan),
-                                 "part_serial": "P-1"}))
+                                 "specification": "S@1", "part_serial": "P-1"}))
             targets = move_targets(fake)
         finally:
             ljx.close()
@@ -405,7 +407,9 @@ def test_scan_sweeps_the_station_and_stores_the_profilers_height_maps(
         assert extra["requested_region"] == "top"
         kept = sweep["profiles_kept"]
         assert 100 < kept < sweep["profiles_received"]          # run-up and run-out dropped
-        assert hm.shape == (kept, POINTS) and hm.meta.direction == direction
+        # the profile spans u -5 .. 14.95 mm; the columns over the patch's -5 .. 5 mm are kept
+        assert hm.shape == (kept, 201) and hm.meta.direction == direction
+        assert sweep["columns_kept"] == 201 and sweep["head_u_mm"] == 0.0
         assert hm.meta.pitch_u_mm == pytest.approx(X_PITCH * 1e-5)
         assert hm.meta.origin_u_mm == pytest.approx(X_START * 1e-5)
         assert (hm.meta.origin_v_mm, hm.meta.calibration_id) == (-20.0, cfg.cell_id)
@@ -492,13 +496,33 @@ def test_a_role_mixing_sim_and_real_devices_is_refused_naming_them(
         container.close()
 
 
-def test_region_v_maps_onto_the_scan_station_around_its_midpoint() -> None:
-    cfg = load_cell_config(SIM_CELL)
-    profiler = CellProfiler(cfg, None, None, MemoryBlobStore())  # type: ignore[arg-type]
-    plan = scan_plan(1)
-    mid = profiler.pose_at(0.0, plan)
-    assert (mid.x, mid.y, mid.z) == (400.0, 0.0, 400.0)
-    assert profiler.v_of(Pose(x=400, y=17.5, z=400), plan) == pytest.approx(17.5)
+def test_the_face_centre_lies_at_the_station_midpoint_and_the_head_over_the_patch() -> None:
+    cfg = load_cell_config(SIM_CELL)   # sweep along +y, so +u runs along +x
+    profiler = CellProfiler(cfg, None, None, MemoryBlobStore(),  # type: ignore[arg-type]
+                            face_centre=lambda rev, region: (30.0, 25.0), u_offset_mm=1.5)
+    plan = replace(scan_plan(1), patch_u_mm=(40.0, 50.0), patch_v_mm=(5.0, 45.0))
+    at_centre = profiler.pose_at(25.0, plan, (30.0, 25.0))
+    # head X = 0 over u = 45 (the patch centre), 1.5 mm along +u from the TCP: 13.5 mm in +x
+    assert (at_centre.x, at_centre.y, at_centre.z) == (413.5, 0.0, 400.0)
+    assert profiler.pose_at(45.0, plan, (30.0, 25.0)).y == pytest.approx(20.0)
+    assert profiler.v_of(Pose(x=413.5, y=17.5, z=400), (30.0, 25.0)) == pytest.approx(42.5)
+    along_x = cfg.model_copy(update={"poses": cfg.poses.model_copy(update={
+        "scan": cfg.poses.scan.model_copy(update={
+            "start": Pose(x=280, y=0, z=400), "end": Pose(x=520, y=0, z=400),
+            "sweep_axis": "x"})})})
+    swept_x = CellProfiler(along_x, None, None, MemoryBlobStore(),  # type: ignore[arg-type]
+                           face_centre=lambda rev, region: (30.0, 25.0))
+    pose = swept_x.pose_at(35.0, plan, (30.0, 25.0))
+    assert (pose.x, pose.y) == (pytest.approx(410.0), pytest.approx(-15.0))  # +u is -y
+
+
+def test_a_sweep_leaving_the_station_is_refused_before_anything_moves() -> None:
+    cfg = load_cell_config(SIM_CELL)   # the station reaches 120 mm either side
+    profiler = CellProfiler(cfg, None, None, MemoryBlobStore(),  # type: ignore[arg-type]
+                            face_centre=lambda rev, region: (0.0, -100.0))
+    with pytest.raises(DeviceError, match=r"reaches 122.5 mm from the face centre v = -100 mm"):
+        profiler.scan(claimed("Scan", {"region": "top", "plan": plan_to_dict(scan_plan(1)),
+                                       "specification": "S@1", "part_serial": "P-1"}))
 
 
 def test_frame_worker_reads_the_cell_config_from_the_option_or_the_environment(

@@ -65,6 +65,7 @@ def test_switching_a_device_to_its_real_backend_is_configuration_only(
                                                              "z": [0, 1]}),
      "devices.manipulator.workspace", "lower limit 5.0 must be below"),
     (lambda d: d["poses"]["bins"].pop("no_pass"), "poses.bins", "no_pass bin pose is missing"),
+    (lambda d: d["poses"]["bins"].pop("review"), "poses.bins", "review bin pose is missing"),
     (lambda d: d["poses"]["scan"]["end"].update(x=600, y=-120), "poses.scan", "does not run "
      "along y"),
     (lambda d: d["calibration"]["wrist_hand_eye"].update(
@@ -73,6 +74,16 @@ def test_switching_a_device_to_its_real_backend_is_configuration_only(
     (lambda d: d["calibration"]["table_homography"].update(
         matrix=[[1, 2, 3], [2, 4, 6], [0, 0, 1]]), "calibration.table_homography.matrix",
      "singular"),
+    (lambda d: d["devices"].update(profiler={"backend": "ljx8000", "library_path": "/l.so",
+                                             "head": "LJ-X8080"}),
+     "devices.profiler", "give the LJ-X8080's selectable Z ranges"),
+    (lambda d: d["devices"].update(profiler={"backend": "sim",
+                                             "z_ranges": [[20, 1000], [40, 500]]}),
+     "devices.profiler", "listed full range first"),
+    (lambda d: d["devices"]["wrist_camera"].update(flush_frames=-1),
+     "devices.wrist_camera.flush_frames", "greater than or equal to 0"),
+    (lambda d: d["poses"]["scan"].update(pose_log_hz=0), "poses.scan.pose_log_hz",
+     "greater than 0"),
     (lambda d: d.update(cell_id="bad id!"), "cell_id", "pattern"),
     (lambda d: d["devices"]["manipulator"].update(speed=5), "devices.manipulator.speed",
      "Extra inputs"),
