@@ -26,7 +26,9 @@ is vertical and the camera leads the laser line, looking back along ``(0, d sin 
 sweep direction ``d`` (the head turns 180° about the laser axis for a reverse sweep, its profile
 X re-ordered to +u): inside a recess the floor within ``depth tan θ`` of the leading wall is
 shadowed (NO_RETURN), so reversing the sweep moves the shadow to the opposite wall. Heights
-outside the plan's Z window become BELOW_RANGE / ABOVE_RANGE (clipping).
+outside the plan's Z window become BELOW_RANGE / ABOVE_RANGE (clipping). :func:`render_rays` is
+this ray model alone (no noise, dropouts or clipping) for any rows, one profile or many, so the
+LJ-X fake's scene server renders each triggered profile with the same physics.
 
 Sweep: profiles trigger at ``f_s`` from the end of the lead-in; the commanded position is
 uniform, ``v_s = f_s p_v`` (eq. 15), and the map's rows sit on that commanded grid. The robot's
@@ -72,6 +74,7 @@ __all__ = [
     "Placement",
     "ProfilerModel",
     "StepAsBuilt",
+    "render_rays",
     "simulate_scan",
 ]
 
@@ -161,7 +164,9 @@ class _Scene:
         theta = self.theta = model.triangulation_angle_rad
         camera = np.array([0.0, direction * np.sin(theta), np.cos(theta)])
         self.sight = self.pose.rotation.T @ camera
-        self.slack = 2.0 * max(model.pitch_u_mm, float(np.max(np.diff(v))))
+        # rows may come in any order (a reverse sweep's) or alone (one profile)
+        spacing = float(np.max(np.abs(np.diff(v)))) if len(v) > 1 else 0.0
+        self.slack = 2.0 * max(model.pitch_u_mm, spacing)
 
     def window(self, center: tuple[float, float] | None, reach: float) -> tuple[slice, slice]:
         if center is None:
@@ -216,6 +221,28 @@ class _Scene:
                 fa + travel * self.sight[0], fb + travel * self.sight[1]
             )
         return seen
+
+
+def render_rays(
+    face: FaceAsBuilt,
+    placement: Placement,
+    u: np.ndarray,
+    v: np.ndarray,
+    model: ProfilerModel,
+    direction: int,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Noise-free rays at scan ``u`` ``(P,)`` x ``v`` ``(N,)`` (mm; rows in any order, N >= 1).
+
+    Returns ``w`` ``(N, P)``, the region-frame height each ray meets (host, dent, floor or
+    table, mm), and ``returns`` ``(N, P)`` bool, False where a wall or the camera's shadow for
+    sweep ``direction`` (+1 / -1) hides it. No dropouts, noise or window clipping.
+    """
+    scene = _Scene(face, placement, u, v, model, direction)
+    for dent in face.dents:
+        scene.dent(dent)
+    for cavity in cavities(face):
+        scene.cavity(cavity)
+    return scene.w, scene.returns
 
 
 @dataclass(frozen=True)
@@ -314,12 +341,7 @@ def simulate_scan(
         vibration = _VIBRATION * model.sweep_jitter * plan.pitch_v_mm
         v = v + sweep.error(row_time) + vibration * rng.standard_normal(nv)
 
-    scene = _Scene(face, placement, u, v, model, direction)
-    for dent in face.dents:
-        scene.dent(dent)
-    for cavity in cavities(face):
-        scene.cavity(cavity)
-    w, returns = scene.w, scene.returns
+    w, returns = render_rays(face, placement, u, v, model, direction)
 
     dropout = model.missing_rate + model.low_signal_rate / 2.0**plan.exposure_step
     returns &= rng.random(w.shape) >= dropout

@@ -15,6 +15,8 @@
  *   FAKE_LJX_CONTROLLER_ERRORS  "code[,code...]": what LJX8IF_GetError reports.
  *   FAKE_LJX_HS_INTERRUPT_AFTER k: after k callback batches the high-speed thread sends one
  *                        notification 0x1 (communication interrupted) and stops.
+ *   FAKE_LJX_SCENE       "host:port": take every profile's heights from a scene server
+ *                        (tests/fakes/ljx_scene.py) instead of the formula below.
  *
  * Synthetic profile, row i (trigger order since measurement start), column j of P, with the
  * configured Z window centre zc and range R (0.01 um):
@@ -24,16 +26,47 @@
  *   column 3 + (i % 4) holds special value 0x80000000 + (i % 4): alarm, invalid, dead zone,
  *   not processed in turn; luminance = (i + j) % 1024.
  * Trigger count of row i is i + 1; encoder count is 1000 + 4 i (per acquisition: a batch or
- * a high-speed session). Batches fill at the sampling frequency from LJX8IF_StartMeasure.
+ * a high-speed session).
+ *
+ * Timing, CLOCK_MONOTONIC (the clock of Python's time.monotonic) at the sampling frequency f:
+ * a batch's row i is triggered at StartMeasure + (i + 1) / f and readable from then on. A
+ * high-speed session with K profiles per callback triggers row i at S + K / f + i / f (S: the
+ * start of its thread) and calls back with rows nK..nK+K-1 at the instant of the last one's
+ * trigger; so a host that stamps each callback on arrival and takes
+ * min(arrival - (trigger count - first) / f), as app/cell/ljx.py does, recovers the first
+ * trigger to within the callback latency. StopHighSpeedDataCommunication still sends every
+ * group whose last profile was triggered before it was called (late, if a slow scene held it
+ * up), as a controller sends what it measured, and then stops.
+ *
+ * Scene protocol (FAKE_LJX_SCENE): one TCP connection per device, opened on first use, kept
+ * across sessions, closed by CommunicationClose and Finalize (or a failure). Per group of K
+ * profiles the fake sends, in the host's (little-endian) byte order, unpadded:
+ *   "LJXS", uint32 K, uint32 P, int32 X start, int32 X pitch, int32 Z centre, int32 Z range,
+ *   K float64 trigger times (CLOCK_MONOTONIC s)
+ * (X and Z in 0.01 um: the profile info's X, the Z window held now, the range as a length),
+ * and reads back K * P int32 height words, profile-major: heights in 0.01 um of device Z, or
+ * the special values 0x80000000..0x80000003 the formula uses. Luminance stays the formula's.
+ * The high-speed thread keeps one request in flight: it asks for group n + 1 as it delivers
+ * group n (for group 0 when it starts), so the scene has a group period to answer and is
+ * asked about instants up to one group period ahead (two for group 0). An unreachable,
+ * closed, malformed or silent (SCENE_TIMEOUT_MS) scene is a lost link: the high-speed thread
+ * sends notification 0x1 and stops; GetBatchProfile returns 0x1003 (receive failed).
  *
  * Fake-only introspection: FakeLjx_Count(name) is how often that function was called.
  */
+#include <errno.h>
+#include <netdb.h>
+#include <netinet/in.h>
+#include <netinet/tcp.h>
+#include <poll.h>
 #include <pthread.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/socket.h>
 #include <time.h>
+#include <unistd.h>
 
 typedef uint8_t BYTE;
 typedef uint16_t WORD;
@@ -43,6 +76,7 @@ typedef int32_t LONG;
 #define RC_OK 0x0000
 #define RC_ERR_OPEN 0x1000
 #define RC_ERR_NOT_OPEN 0x1001
+#define RC_ERR_RECEIVE 0x1003
 #define RC_ERR_PARAMETER 0x1006
 #define RC_ERR_HISPEED_NO_DEVICE 0x1009
 #define RC_ERR_HISPEED_OPEN_YET 0x100A
@@ -51,6 +85,8 @@ typedef int32_t LONG;
 #define MAX_DEVICES 6
 #define MAX_POINTS 3200
 #define FULL_RANGE 6800000 /* 68 mm in 0.01 um */
+#define SCENE_TIMEOUT_MS 2000
+#define SCENE_HEADER 28
 
 /* setting addresses, mirrored from app/cell/ljx.py */
 #define TYPE_PROGRAM0 0x10
@@ -106,6 +142,11 @@ typedef struct {
     DWORD hs_count, hs_user;
     pthread_t hs_thread;
     volatile int hs_stop;
+    volatile double hs_stop_at; /* CLOCK_MONOTONIC s of the stop request */
+    /* scene server link: held from a request until its answer */
+    pthread_mutex_t scene_lock;
+    int scene_fd; /* -1: not connected */
+    char scene_endpoint[64];
 } Device;
 
 static Device devices[MAX_DEVICES];
@@ -238,11 +279,19 @@ static void fill_info(LJX8IF_PROFILE_INFO *info) {
     info->lXPitch = (LONG)env_long("FAKE_LJX_X_PITCH", 2500);
 }
 
-static void write_profile(Device *d, DWORD i, BYTE *out) {
+/* the Z window held now, 0.01 um: centre and range as a length */
+static void z_window(Device *d, int32_t *center, int32_t *range) {
+    int32_t code = setting_value(d, CAT_PROFILE, ITEM_Z_RANGE, 0);
+    *range = FULL_RANGE >> (code < 0 || code > 4 ? 0 : code);
+    *center = setting_value(d, CAT_PROFILE, ITEM_Z_CENTER, 0);
+}
+
+/* profile of row i: `heights` (P words from the scene) or, if NULL, the formula's */
+static void write_profile(Device *d, DWORD i, const int32_t *heights, BYTE *out) {
     DWORD p = points();
-    int32_t range_code = setting_value(d, CAT_PROFILE, ITEM_Z_RANGE, 0);
-    int32_t range = FULL_RANGE >> (range_code < 0 || range_code > 4 ? 0 : range_code);
-    int32_t zc = setting_value(d, CAT_PROFILE, ITEM_Z_CENTER, 0);
+    int lum = luminance();
+    int32_t range, zc;
+    z_window(d, &zc, &range);
     LJX8IF_PROFILE_HEADER h = {0, i + 1, (LONG)(1000 + 4 * (int64_t)i), {0, 0, 0}};
     memcpy(out, &h, sizeof h);
     int32_t *words = (int32_t *)(out + sizeof h);
@@ -251,10 +300,135 @@ static void write_profile(Device *d, DWORD i, BYTE *out) {
         if (j >= p / 2) v += range / 8;
         if (j >= p / 8 && j < p / 4 && (i / 16) % 2 == 1) v -= range / 4;
         if (j == 3 + i % 4) v = (int32_t)(0x80000000u + i % 4);
-        words[j] = v;
-        if (luminance()) words[p + j] = (int32_t)((i + j) % 1024);
+        words[j] = heights ? heights[j] : v;
+        if (lum) words[p + j] = (int32_t)((i + j) % 1024);
     }
-    memset(out + sizeof h + 4u * p * (luminance() ? 2 : 1), 0, 4);
+    memset(out + sizeof h + 4u * p * (lum ? 2 : 1), 0, 4);
+}
+
+/* ---- scene server ---- */
+
+static double now_s(void) {
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + t.tv_nsec * 1e-9;
+}
+
+static void sleep_until(double t) {
+    struct timespec at = {(time_t)t, 0};
+    at.tv_nsec = (long)((t - (double)at.tv_sec) * 1e9);
+    if (at.tv_nsec > 999999999L) at.tv_nsec = 999999999L;
+    while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &at, NULL) == EINTR) {
+    }
+}
+
+/* FAKE_LJX_SCENE, or NULL when unset or empty */
+static const char *scene_endpoint(void) {
+    const char *e = getenv("FAKE_LJX_SCENE");
+    return e && *e ? e : NULL;
+}
+
+static void scene_close(Device *d) {
+    if (d->scene_fd >= 0) close(d->scene_fd);
+    d->scene_fd = -1;
+}
+
+/* connect to `endpoint` unless already connected there; 0, or -1 */
+static int scene_connect(Device *d, const char *endpoint) {
+    if (d->scene_fd >= 0 && strcmp(d->scene_endpoint, endpoint) == 0) return 0;
+    scene_close(d);
+    char host[64];
+    const char *colon = strrchr(endpoint, ':');
+    if (!colon || colon == endpoint || (size_t)(colon - endpoint) >= sizeof host) return -1;
+    memcpy(host, endpoint, (size_t)(colon - endpoint));
+    host[colon - endpoint] = 0;
+    struct addrinfo hints, *found;
+    memset(&hints, 0, sizeof hints);
+    hints.ai_family = AF_INET;
+    hints.ai_socktype = SOCK_STREAM;
+    if (getaddrinfo(host, colon + 1, &hints, &found) != 0) return -1;
+    int fd = socket(found->ai_family, found->ai_socktype | SOCK_CLOEXEC, found->ai_protocol);
+    int ok = fd >= 0 && connect(fd, found->ai_addr, found->ai_addrlen) == 0;
+    freeaddrinfo(found);
+    if (!ok) {
+        if (fd >= 0) close(fd);
+        return -1;
+    }
+    int one = 1; /* a request is one small write: do not let Nagle hold it back */
+    setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
+    d->scene_fd = fd;
+    snprintf(d->scene_endpoint, sizeof d->scene_endpoint, "%s", endpoint);
+    return 0;
+}
+
+static int send_all(int fd, const BYTE *data, size_t n) {
+    while (n > 0) {
+        ssize_t k = send(fd, data, n, MSG_NOSIGNAL);
+        if (k < 0 && errno == EINTR) continue;
+        if (k <= 0) return -1;
+        data += k;
+        n -= (size_t)k;
+    }
+    return 0;
+}
+
+static int recv_all(int fd, BYTE *data, size_t n) {
+    double deadline = now_s() + SCENE_TIMEOUT_MS * 1e-3;
+    while (n > 0) {
+        int left_ms = (int)((deadline - now_s()) * 1e3);
+        struct pollfd ready = {fd, POLLIN, 0};
+        int r = left_ms > 0 ? poll(&ready, 1, left_ms) : 0;
+        if (r < 0 && errno == EINTR) continue;
+        if (r <= 0) return -1;
+        ssize_t k = recv(fd, data, n, 0);
+        if (k < 0 && errno == EINTR) continue;
+        if (k <= 0) return -1;
+        data += k;
+        n -= (size_t)k;
+    }
+    return 0;
+}
+
+/* Ask `endpoint` for the heights of k profiles triggered at `times`: 0 with the link locked
+   until scene_answer, or -1 (link lost and closed, unlocked). */
+static int scene_ask(Device *d, const char *endpoint, DWORD k, const double *times) {
+    LJX8IF_PROFILE_INFO info;
+    fill_info(&info);
+    int32_t zc, range;
+    z_window(d, &zc, &range);
+    uint32_t counts[2] = {k, info.wProfileDataCount};
+    int32_t geometry[4] = {info.lXStart, info.lXPitch, zc, range};
+    size_t size = SCENE_HEADER + 8u * k;
+    BYTE *request = malloc(size);
+    pthread_mutex_lock(&d->scene_lock);
+    int rc = request && scene_connect(d, endpoint) == 0 ? 0 : -1;
+    if (rc == 0) {
+        memcpy(request, "LJXS", 4);
+        memcpy(request + 4, counts, sizeof counts);
+        memcpy(request + 12, geometry, sizeof geometry);
+        memcpy(request + SCENE_HEADER, times, 8u * k);
+        rc = send_all(d->scene_fd, request, size);
+    }
+    free(request);
+    if (rc != 0) {
+        scene_close(d);
+        pthread_mutex_unlock(&d->scene_lock);
+    }
+    return rc;
+}
+
+/* Read the answer to scene_ask, n words, and unlock the link: 0, or -1 (link lost, closed). */
+static int scene_answer(Device *d, int32_t *words, size_t n) {
+    int rc = recv_all(d->scene_fd, (BYTE *)words, 4 * n);
+    if (rc != 0) scene_close(d);
+    pthread_mutex_unlock(&d->scene_lock);
+    return rc;
+}
+
+/* times[j] = first + (row + j) / f for j < k: the trigger instants of rows row.. */
+static const double *trigger_times(double *times, DWORD row, DWORD k, double first, double f) {
+    for (DWORD j = 0; j < k; j++) times[j] = first + (double)(row + j) / f;
+    return times;
 }
 
 /* ---- library ---- */
@@ -273,6 +447,8 @@ LONG LJX8IF_Initialize(void) {
         Device *d = &devices[k];
         if (!seeded) {
             memset(d, 0, sizeof *d);
+            pthread_mutex_init(&d->scene_lock, NULL);
+            d->scene_fd = -1;
             seed(d, CAT_TRIGGER, ITEM_SAMPLING, 6); /* 1 kHz */
             seed(d, CAT_TRIGGER, ITEM_BATCH, 0);
             seed(d, CAT_TRIGGER, ITEM_BATCH_POINTS, 100);
@@ -292,8 +468,12 @@ static LONG stop_high_speed(Device *d);
 
 LONG LJX8IF_Finalize(void) {
     ENTER("Finalize");
-    for (int k = 0; k < MAX_DEVICES; k++)
+    for (int k = 0; k < MAX_DEVICES; k++) {
         if (devices[k].hs_running) stop_high_speed(&devices[k]);
+        pthread_mutex_lock(&devices[k].scene_lock);
+        scene_close(&devices[k]);
+        pthread_mutex_unlock(&devices[k].scene_lock);
+    }
     initialized = 0;
     return RC_OK;
 }
@@ -334,6 +514,9 @@ LONG LJX8IF_CommunicationClose(LONG lDeviceId) {
     Device *d = device(lDeviceId);
     if (!d) return RC_ERR_NOT_OPEN;
     if (d->hs_running) stop_high_speed(d);
+    pthread_mutex_lock(&d->scene_lock);
+    scene_close(d);
+    pthread_mutex_unlock(&d->scene_lock);
     d->open = 0;
     return RC_OK;
 }
@@ -459,38 +642,71 @@ LONG LJX8IF_GetBatchProfile(LONG lDeviceId, LJX8IF_GET_BATCH_PROFILE_REQUEST *pR
     pRsp->byGetProfileCount = (BYTE)count;
     pRsp->byCurrentBatchCommited = (BYTE)committed;
     fill_info(pProfileInfo);
+    DWORD p = points();
+    const char *scene = scene_endpoint();
+    int32_t *heights = scene && count ? malloc(4u * p * count) : NULL;
+    if (scene && count) {
+        double *times = malloc(8u * count);
+        double start = (double)d->batch_start.tv_sec + d->batch_start.tv_nsec * 1e-9;
+        int lost = !heights || !times ||
+                   scene_ask(d, scene, count,
+                             trigger_times(times, pReq->dwGetProfileNo + 1, count, start,
+                                           sampling_hz(d))) != 0 ||
+                   scene_answer(d, heights, (size_t)p * count) != 0;
+        free(times);
+        if (lost) {
+            free(heights);
+            return RC_ERR_RECEIVE;
+        }
+    }
     for (DWORD k = 0; k < count; k++)
-        write_profile(d, pReq->dwGetProfileNo + k, (BYTE *)pdwBatchData + k * profile_bytes());
+        write_profile(d, pReq->dwGetProfileNo + k, heights ? heights + (size_t)k * p : NULL,
+                      (BYTE *)pdwBatchData + k * profile_bytes());
+    free(heights);
     return RC_OK;
 }
 
 /* ---- high-speed communication ---- */
 
+/* The stream (timing in the header comment). With a scene, one request is always in flight
+   and its answer is read even when stopping, so the link stays in step for the next session. */
 static void *high_speed_thread(void *arg) {
     Device *d = arg;
+    DWORD group = d->hs_count, p = points();
     size_t size = profile_bytes();
-    BYTE *buffer = malloc(size * d->hs_count);
-    if (!buffer) return NULL;
-    double period = d->hs_count / sampling_hz(d);
+    double f = sampling_hz(d);
+    double first = now_s() + group / f;
     long interrupt_after = env_long("FAKE_LJX_HS_INTERRUPT_AFTER", -1);
-    struct timespec next;
-    clock_gettime(CLOCK_MONOTONIC, &next);
-    DWORD row = 0;
-    for (long sent = 0; !d->hs_stop; sent++) {
-        long ns = next.tv_nsec + (long)(period * 1e9);
-        next.tv_sec += ns / 1000000000L;
-        next.tv_nsec = ns % 1000000000L;
-        clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, NULL);
-        if (d->hs_stop) break;
+    const char *scene = scene_endpoint();
+    BYTE *buffer = malloc(size * group);
+    int32_t *heights = scene ? malloc(4u * p * group) : NULL;
+    double *times = scene ? malloc(8u * group) : NULL;
+    int lost = !buffer || (scene && (!heights || !times));
+    if (!lost && scene)
+        lost = scene_ask(d, scene, group, trigger_times(times, 0, group, first, f)) != 0;
+    for (long sent = 0; !lost; sent++) {
+        DWORD row = (DWORD)sent * group;
+        if (scene && (lost = scene_answer(d, heights, (size_t)p * group) != 0)) break;
+        for (DWORD k = 0; k < group; k++) /* ready before the instant it is due */
+            write_profile(d, row + k, heights ? heights + (size_t)k * p : NULL, buffer + k * size);
+        double last = first + (double)(row + group - 1) / f;
+        /* a group measured before the stop request is still sent, late if its rendering was */
+        if (d->hs_stop && last > d->hs_stop_at) break;
+        sleep_until(last);
+        if (d->hs_stop && last > d->hs_stop_at) break;
         if (sent == interrupt_after) {
-            d->callback(buffer, (DWORD)size, 0, 0x1, d->hs_user);
+            lost = 1;
             break;
         }
-        for (DWORD k = 0; k < d->hs_count; k++) write_profile(d, row + k, buffer + k * size);
-        row += d->hs_count;
-        d->callback(buffer, (DWORD)size, d->hs_count, 0, d->hs_user);
+        d->callback(buffer, (DWORD)size, group, 0, d->hs_user);
+        if (scene)
+            lost = scene_ask(d, scene, group,
+                             trigger_times(times, row + group, group, first, f)) != 0;
     }
+    if (lost) d->callback(buffer, (DWORD)size, 0, 0x1, d->hs_user);
     free(buffer);
+    free(heights);
+    free(times);
     return NULL;
 }
 
@@ -538,6 +754,8 @@ LONG LJX8IF_StartHighSpeedDataCommunication(LONG lDeviceId) {
 
 static LONG stop_high_speed(Device *d) {
     if (d->hs_running) {
+        d->hs_stop_at = now_s();
+        __sync_synchronize();
         d->hs_stop = 1;
         pthread_join(d->hs_thread, NULL);
         d->hs_running = 0;

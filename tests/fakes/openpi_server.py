@@ -10,11 +10,14 @@ from app.cell.openpi, so the client is tested against an independent implementat
 The scripted policy validates every observation (keys, dtypes, shapes, the prompt) and answers
 request n of a prompt with the deterministic (horizon, action_dim) float32 chunk
 `1000 n + 10 i + j` (row i, column j), and `"done": true` on request `done_after[prompt]`
-(then the count restarts). Error injection: `fail_on` (1-based request numbers over the server's
-life raise), `delay_s` (before each reply), `metadata` (declare something else than it takes),
-`close_connections()` (drop clients as a restarting server would). With `api_key` set, the
-handshake wants `Authorization: Api-Key <key>` (401 otherwise), as a proxy in front of an openpi
-server would; `GET /healthz` answers 200 as openpi's server does.
+(then the count restarts). A policy given `respond(prompt, n, obs) -> (actions, done)` computes
+each answer itself instead (tests/fakes/sim_models.py answers from the simulated world): its
+exception is the request's error frame, and its run of the prompt ends (the count restarts)
+when it says done or raises. Error injection: `fail_on` (1-based request numbers over the
+server's life raise), `delay_s` (before each reply), `metadata` (declare something else than
+it takes), `close_connections()` (drop clients as a restarting server would). With `api_key`
+set, the handshake wants `Authorization: Api-Key <key>` (401 otherwise), as a proxy in front of
+an openpi server would; `GET /healthz` answers 200 as openpi's server does.
 """
 
 from __future__ import annotations
@@ -23,7 +26,7 @@ import functools
 import threading
 import time
 import traceback
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass, field
 from http import HTTPStatus
@@ -81,6 +84,10 @@ class Request:
     keys: tuple[str, ...]
 
 
+# (prompt, n of this prompt's run from 1, the validated observation) -> (actions, done)
+Responder = Callable[[str, int, dict[str, Any]], tuple[np.ndarray, bool]]
+
+
 @dataclass
 class ScriptedPolicy:
     """What the fake policy takes, answers and declares."""
@@ -97,6 +104,7 @@ class ScriptedPolicy:
     fail_on: set[int] = field(default_factory=set)
     delay_s: float = 0.0
     metadata: dict[str, Any] | None = None   # declared instead of the truthful metadata
+    respond: Responder | None = None          # computes every answer instead of the script
 
     def truthful_metadata(self) -> dict[str, Any]:
         """The metadata that describes what this policy really takes and produces."""
@@ -227,11 +235,19 @@ class OpenPiServer:
         prompt = self.policy.validate(obs)
         with self._lock:
             n = self._runs.get(prompt, 0) + 1
-            done = self.policy.done_after.get(prompt) == n
-            self._runs[prompt] = 0 if done else n
             self.requests[number - 1] = Request(number, prompt, n, connection, tuple(obs))
-        return {"actions": expected_chunk(n, self.policy.horizon, self.policy.action_dim),
-                "done": done}
+            # Under the lock: a responder's world changes are serialized like the counts.
+            try:
+                if self.policy.respond is not None:
+                    actions, done = self.policy.respond(prompt, n, obs)
+                else:
+                    actions = expected_chunk(n, self.policy.horizon, self.policy.action_dim)
+                    done = self.policy.done_after.get(prompt) == n
+            except Exception:
+                self._runs[prompt] = 0
+                raise
+            self._runs[prompt] = 0 if done else n
+        return {"actions": actions, "done": bool(done)}
 
 
 @contextmanager

@@ -16,8 +16,11 @@ Report ports 30001 (normal, 145 bytes) and 30002 (rich, 245 bytes): a frame is a
 followed by state | mode << 4, the command count, joint angles, TCP pose, torques, motor
 brake/enable bits, error and warning codes, and so on, as `Base._handle_report_data` parses it.
 
-The kinematic model is a straight line at the commanded speed: a move of d mm at v mm/s takes
-d / v * time_factor seconds, during which the reports show the pose moving and state 1.
+The kinematic model is a straight line at the commanded speed v and acceleration a (the
+trapezoidal profile a controller plans): a move of d mm takes (d / v + v / a) * time_factor
+seconds (2 sqrt(d / a) if it is too short to reach v), during which the reports show the pose
+moving and state 1. Every motion is kept, so `pose_at(t)` tells where the arm was at a past
+instant, and a pose read answers for the instant the request arrived (kernel receive stamp).
 
 Error injection: `fail_next_motion(code)` (the motion stops part-way, state 4, the code in the
 reports and in GET_ERROR), `refuse()` (listeners closed: connection refused), `drop_connections()`,
@@ -84,12 +87,33 @@ def g2_pulse(mm: float) -> int:
 
 @dataclass
 class _Motion:
+    """A straight move, its path fraction following a trapezoidal speed profile in time."""
+
     start: list[float]          # x, y, z (mm), roll, pitch, yaw (rad)
     target: list[float]
     t0: float
     duration: float
     fail_code: int = 0
     fail_fraction: float = 1.0
+    ramp: float = 0.0           # seconds spent accelerating (and as many decelerating)
+
+    def fraction(self, t: float) -> float:
+        """How much of the path is covered at time `t` (0 before the start, 1 after it ends)."""
+        if self.duration <= 0 or t >= self.t0 + self.duration:
+            return 1.0
+        x = max(0.0, t - self.t0)
+        r, total = self.ramp, self.duration
+        if r <= 0:
+            return x / total
+        cruise = total - 2 * r                  # the profile's area is total - r (speed 1)
+        if x < r:
+            covered = 0.5 * x * x / r
+        elif x <= r + cruise:
+            covered = 0.5 * r + (x - r)
+        else:
+            left = total - x
+            covered = (total - r) - 0.5 * left * left / r
+        return min(1.0, covered / (total - r))
 
 
 @dataclass
@@ -122,6 +146,8 @@ class FakeXArm:
         self._state, self._mode, self._error, self._warn = 4, 0, 0, 0
         self._enabled = False
         self._motion: _Motion | None = None
+        self._history: list[tuple[_Motion, float]] = []   # (motion, fraction it reached)
+        self._initial = list(self._pose)
         self._fail_next: tuple[int, float] | None = None
         self._gripper = {"pos": g2_pulse(84), "target": g2_pulse(84), "t0": 0.0, "err": 0}
         self._baud_index = BAUDRATES.index(2000000)
@@ -178,7 +204,9 @@ class FakeXArm:
     def set_error(self, code: int) -> None:
         """Put the controller in error `code` now (state 4)."""
         with self._lock:
-            self._error, self._state, self._motion = code, 4, None
+            self._advance(time.monotonic())
+            self._halt()
+            self._error, self._state = code, 4
 
     def names(self) -> list[str]:
         """Register names of every request received, in order."""
@@ -212,21 +240,51 @@ class FakeXArm:
             pulse = self._gripper["pos"]
         return math.sin(math.radians(pulse / 18.28 - 8.33)) * 110 + 16
 
+    def pose_at(self, t: float) -> list[float]:
+        """The TCP pose at host monotonic time `t` (in the past or now), as `pose` gives it:
+        the fake keeps every motion, so a sensor model can ask where the arm was when it
+        sampled."""
+        with self._lock:
+            self._advance(time.monotonic())
+            pose = self._pose_at(t)
+        return [*pose[:3], *(math.degrees(a) for a in pose[3:])]
+
+    def _pose_at(self, t: float) -> list[float]:
+        """The pose (mm, rad) at time `t`, from the motion record; the lock is held."""
+        pose = self._initial
+        motions = [*self._history, *(((self._motion, 1.0),) if self._motion else ())]
+        for m, reached in motions:
+            if m.t0 > t:
+                break
+            frac = min(reached, m.fraction(t))
+            pose = [a + (b - a) * frac for a, b in zip(m.start, m.target, strict=True)]
+        return pose
+
     # ---- model ----------------------------------------------------------------------------
 
     def _advance(self, now: float) -> None:
         m = self._motion
         if m is not None:
-            frac = 1.0 if m.duration <= 0 else min(1.0, (now - m.t0) / m.duration)
+            frac = m.fraction(now)
             if m.fail_code and frac >= m.fail_fraction:
                 frac = m.fail_fraction
                 self._error, self._state, self._motion = m.fail_code, 4, None
+                self._history.append((m, frac))
             elif frac >= 1.0:
                 self._state, self._motion = 2, None
+                self._history.append((m, 1.0))
             self._pose = [a + (b - a) * frac for a, b in zip(m.start, m.target, strict=True)]
         g = self._gripper
         if g["pos"] != g["target"] and now - g["t0"] >= self.gripper_travel_s:
             g["pos"] = g["target"]
+
+    def _halt(self) -> None:
+        """Stop the motion in progress where it is (after `_advance` to now)."""
+        m = self._motion
+        if m is not None:
+            reached = m.fraction(time.monotonic())
+            self._history.append((m, reached))
+            self._motion = None
 
     def _move_line(self, params: bytes) -> int:
         values = struct.unpack("<10f", params[:40])
@@ -237,10 +295,24 @@ class FakeXArm:
         distance = math.dist(self._pose[:3], target[:3])
         rot = max(abs(math.remainder(b - a, 2 * math.pi))
                   for a, b in zip(self._pose[3:], target[3:], strict=True))
-        duration = max(distance / speed, rot / math.radians(60)) * self.time_factor
+        # speed ramps up and down at the commanded acceleration: t = d / v + v / a, or a
+        # triangle 2 sqrt(d / a) for a move too short to reach v
+        accel = max(values[7], 1.0)
+        if distance >= speed * speed / accel:
+            ramp, linear = speed / accel, distance / speed + speed / accel
+        else:
+            ramp = math.sqrt(distance / accel)
+            linear = 2 * ramp
+        turning = rot / math.radians(60)
+        if turning > linear:         # a turn-dominated move: constant angular rate
+            ramp, linear = 0.0, turning
+        duration, ramp = linear * self.time_factor, ramp * self.time_factor
         fail = self._fail_next or (0, 1.0)
         self._fail_next = None
-        self._motion = _Motion(list(self._pose), target, time.monotonic(), duration, *fail)
+        self._halt()   # a new motion replaces the one in progress from where it has got to
+        del self._history[:-1000]
+        self._motion = _Motion(list(self._pose), target, time.monotonic(), duration, *fail,
+                               ramp=ramp)
         self._state = 1
         return 0
 
@@ -250,8 +322,13 @@ class FakeXArm:
         bits |= 0x10 if self._state in (4, 5) else 0
         return bits
 
-    def _handle(self, register: int, params: bytes) -> tuple[int, bytes]:
-        """Answer one command: (status byte, data)."""
+    def _handle(self, register: int, params: bytes,
+                received: float | None = None) -> tuple[int, bytes]:
+        """Answer one command: (status byte, data). `received` is when the kernel took the
+        request in: a pose read answers for the midpoint between then and now (the reply goes
+        out at once), so the time this thread waited for the interpreter, which a real-time
+        controller does not spend, falls evenly on both halves of the round trip the client
+        stamps it by, instead of all on the request's half."""
         now = time.monotonic()
         self._advance(now)
         if register == 1:
@@ -261,7 +338,8 @@ class FakeXArm:
         if register == 11:                      # MOTION_EN [axis, enable]
             self._enabled = bool(params[1]) if len(params) > 1 else True
             if not self._enabled:
-                self._state, self._motion = 4, None
+                self._halt()
+                self._state = 4
             return self._status(), b""
         if register == 12:                      # SET_STATE [state]
             want = params[0] if params else 0
@@ -270,7 +348,8 @@ class FakeXArm:
             elif want == 3 and self._motion:
                 self._state = 3
             elif want == 4:
-                self._state, self._motion = 4, None
+                self._halt()
+                self._state = 4
             return self._status(), b""
         if register == 13:
             return self._status(), bytes([self._state])
@@ -293,7 +372,9 @@ class FakeXArm:
             self._move_line(params)
             return self._status(), b"\0\0\0"
         if register == 41:
-            return self._status(), struct.pack("<6f", *self._pose)
+            pose = self._pose if received is None else \
+                self._pose_at(0.5 * (min(received, now) + now))
+            return self._status(), struct.pack("<6f", *pose)
         if register == 42:
             return self._status(), struct.pack("<7f", *([0.0] * 7))
         if register == 124:
@@ -398,10 +479,15 @@ class FakeXArm:
             _close(conn)
 
     def _serve_commands(self, conn: socket.socket) -> None:
+        conn.setsockopt(socket.SOL_SOCKET, SO_TIMESTAMPNS, 1)
         while self._alive:
-            header = _recv_exact(conn, 6)
-            if header is None:
+            first = _recv_stamped(conn)
+            if first is None:
                 return
+            rest = _recv_exact(conn, 6 - len(first[0]))
+            if rest is None:
+                return
+            header, received = first[0] + rest, first[1]
             trans_id, prot_id, length = struct.unpack(">HHH", header)
             body = _recv_exact(conn, length)
             if body is None:
@@ -416,7 +502,7 @@ class FakeXArm:
                                 register, params.hex())
                 if self.mute_commands:
                     continue
-                status, data = self._handle(register, params)
+                status, data = self._handle(register, params, received)
             conn.sendall(struct.pack(">HHHBB", trans_id, prot_id, len(data) + 2, register,
                                      status) + data)
 
@@ -425,6 +511,29 @@ class FakeXArm:
             if not self.silent_reports:
                 conn.sendall(self._frame(kind))
             time.sleep(self.report_period)
+
+
+SO_TIMESTAMPNS = getattr(socket, "SO_TIMESTAMPNS", 35)    # Linux; SCM_TIMESTAMPNS is the same
+_TIMESPEC = struct.Struct("@ll")
+
+
+def _recv_stamped(conn: socket.socket) -> tuple[bytes, float | None] | None:
+    """The first bytes (up to 6) of the next request and when the kernel received them, on the
+    monotonic clock (None if the kernel gave no stamp); None when the connection ends."""
+    try:
+        data, ancillary, _, _ = conn.recvmsg(6, socket.CMSG_SPACE(_TIMESPEC.size))
+    except OSError:
+        return None
+    if not data:
+        return None
+    received = None
+    for level, kind, payload in ancillary:
+        if level == socket.SOL_SOCKET and kind == SO_TIMESTAMPNS:
+            sec, nsec = _TIMESPEC.unpack(payload[:_TIMESPEC.size])
+            # the stamp is CLOCK_REALTIME: move it onto the monotonic clock
+            offset = time.clock_gettime(time.CLOCK_REALTIME) - time.monotonic()
+            received = sec + nsec * 1e-9 - offset
+    return data, received
 
 
 def _recv_exact(conn: socket.socket, n: int) -> bytes | None:

@@ -103,6 +103,26 @@ def test_move_to_waits_until_the_pose_is_reached(arm: XArm, fake: FakeXArm) -> N
     assert reached.roll == pytest.approx(180.0, abs=0.01)
 
 
+def test_the_fake_remembers_where_the_arm_was_for_a_sensor_model(arm: XArm,
+                                                                  fake: FakeXArm) -> None:
+    start = arm.position()
+    arm.move_to(Pose(x=start.x + 40.0, y=start.y, z=start.z), speed_mm_s=100.0)
+    sent = [r.at for r in fake.requests if r.name == "MOVE_LINE"][-1]
+    t1 = time.monotonic()
+    arm.move_to(Pose(x=start.x + 40.0, y=start.y + 20.0, z=start.z), speed_mm_s=100.0)
+    # 40 mm at 100 mm/s ramping at the configured 2000 mm/s^2: (0.4 + 0.05) s * TIME_FACTOR,
+    # symmetric about its midpoint; 1.25 mm into the ramp-up after a quarter of the ramp
+    duration, ramp = 0.45 * TIME_FACTOR, 0.05 * TIME_FACTOR
+    assert fake.pose_at(sent + duration / 2)[0] == pytest.approx(start.x + 20.0, abs=0.5)
+    assert fake.pose_at(sent + duration / 2)[1] == pytest.approx(start.y, abs=1e-6)
+    early = fake.pose_at(sent + ramp / 2)[0] - start.x      # 0.5 a (r/2)^2, r = 0.05 s
+    assert early == pytest.approx(0.5 * 2000 * 0.025 ** 2, rel=0.2)
+    assert fake.pose_at(t1)[:2] == pytest.approx([start.x + 40.0, start.y], abs=0.5)
+    assert fake.pose_at(time.monotonic())[:2] == pytest.approx([start.x + 40, start.y + 20],
+                                                               abs=1e-3)
+    assert fake.pose_at(sent - 10.0)[3] == pytest.approx(180.0)
+
+
 def test_a_pose_outside_the_workspace_is_refused_before_anything_is_sent(
         arm: XArm, fake: FakeXArm) -> None:
     before = len(fake.requests)

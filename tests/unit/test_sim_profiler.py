@@ -20,6 +20,7 @@ from app.sim.profiler import (
     Placement,
     ProfilerModel,
     StepAsBuilt,
+    render_rays,
     simulate_scan,
 )
 
@@ -324,3 +325,30 @@ def test_infeasible_settings_are_rejected() -> None:
         _scan(face=FaceAsBuilt("f", 20.0, 20.0, (), dents=(DentAsBuilt(5.0, 5.0, 1.0, 0.8),)))
     with pytest.raises(ValueError, match="inside and below"):
         CounterboreAsBuilt("CB", 5.0, 5.0, 6.0, 1.0, 4.0, 0.5)
+
+
+@pytest.mark.parametrize("direction", [1, -1])
+def test_rays_render_the_same_for_one_row_alone_or_rows_in_any_order(direction: int) -> None:
+    # Every feature kind, tilted, moved and yawed: each row rendered alone (one profile, as the
+    # LJ-X fake's scene asks) and the rows shuffled (a reverse sweep) match the grid exactly.
+    face = FaceAsBuilt(
+        "f", 20.0, 20.0, (BLIND, THROUGH), flatness_bow_mm=0.01,
+        counterbores=(CounterboreAsBuilt("CB", 14.0, 5.0, 5.0, 0.5, 2.0, 1.5),),
+        grooves=(GrooveAsBuilt("G", 5.0, 16.0, 6.0, 1.5, 0.4, 20.0),),
+        steps=(StepAsBuilt("S", "u", 18.5, 0.3),), dents=(DentAsBuilt(12.0, 12.0, 1.0, 0.03),),
+    )
+    placement = Placement(du_mm=0.2, dv_mm=-0.1, yaw_rad=0.01, z_offset_mm=0.05,
+                          tilt_u_rad=0.003, tilt_v_rad=-0.002)
+    u = -1.0 + 0.025 * np.arange(881)
+    v = -1.0 + 0.025 * np.arange(881)
+    w, returns = render_rays(face, placement, u, v, IDEAL, direction)
+    assert w.shape == returns.shape == (881, 881) and not returns.all()
+    assert np.unique(np.round(w[returns], 3)).size > 100       # host, floors, dent, table
+    for i in (0, 120, 360, 440, 600, 880):
+        w_i, returns_i = render_rays(face, placement, u, v[i : i + 1], IDEAL, direction)
+        np.testing.assert_array_equal(w_i[0], w[i])
+        np.testing.assert_array_equal(returns_i[0], returns[i])
+    for order in (np.arange(len(v))[::-1], np.random.default_rng(1).permutation(len(v))):
+        w_p, returns_p = render_rays(face, placement, u, v[order], IDEAL, direction)
+        np.testing.assert_array_equal(w_p, w[order])
+        np.testing.assert_array_equal(returns_p, returns[order])
