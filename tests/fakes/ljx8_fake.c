@@ -1,8 +1,9 @@
 /*
  * A fake of Keyence's LJ-X8000 Communication Library (LJX8_IF) for the binding's tests.
  *
- * It exports the functions app/cell/ljx.py calls, with the struct layouts that module declares,
- * and behaves like a controller with an LJ-X8200 head (full Z range 68 mm) without any network:
+ * It exports the functions app/cell/ljx.py calls, with the struct layouts
+ * app/cell/ljx_library.py declares, and behaves like a controller with an LJ-X8200 head
+ * (full Z range 68 mm) without any network:
  *
  *   FAKE_LJX_ENDPOINTS   "ip:port[,ip:port...]": the only endpoints LJX8IF_EthernetOpen
  *                        accepts; any other returns LJX8IF_RC_ERR_OPEN (0x1000).
@@ -88,7 +89,7 @@ typedef int32_t LONG;
 #define SCENE_TIMEOUT_MS 2000
 #define SCENE_HEADER 28
 
-/* setting addresses, mirrored from app/cell/ljx.py */
+/* setting addresses, mirrored from app/cell/ljx_library.py */
 #define TYPE_PROGRAM0 0x10
 #define CAT_TRIGGER 0x00
 #define ITEM_SAMPLING 0x02

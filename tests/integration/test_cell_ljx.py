@@ -1,10 +1,11 @@
 """The LJ-X8000 binding against a fake of the vendor library compiled here from C.
 
-tests/fakes/ljx8_fake.c exports the LJX8IF functions with the layouts app/cell/ljx.py declares
-and returns synthetic profiles computed from the Z window and frequency it was configured with;
-`expected_heights` below is the same pattern written independently in numpy, so every decoded
-height, special value and counter is compared exactly. The library is loaded into this process,
-as a profiler worker would load the vendor's, and its environment variables steer it.
+tests/fakes/ljx8_fake.c exports the LJX8IF functions with the layouts app/cell/ljx_library.py
+declares and returns synthetic profiles computed from the Z window and frequency it was
+configured with; `expected_heights` below is the same pattern written independently in numpy,
+so every decoded height, special value and counter is compared exactly. The library is loaded
+into this process, as a profiler worker would load the vendor's, and its environment variables
+steer it.
 """
 
 from __future__ import annotations

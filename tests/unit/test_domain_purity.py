@@ -8,7 +8,8 @@ from pathlib import Path
 DOMAIN = Path(__file__).resolve().parents[2] / "app" / "domain"
 FORBIDDEN = ("sqlalchemy", "fastapi", "httpx", "uvicorn", "psycopg", "open3d", "yaml",
              "requests", "socket", "subprocess", "sqlite3", "app.ledger", "app.api",
-             "app.workers", "app.sim", "app.bootstrap", "app.service", "app.catalog")
+             "app.workers", "app.sim", "app.cell", "app.bootstrap", "app.service",
+             "app.catalog")
 FORBIDDEN_CALLS = ("open", "print", "input")
 
 
@@ -38,3 +39,24 @@ def test_domain_modules_import_nothing_outside_the_domain() -> None:
                     and node.func.id in FORBIDDEN_CALLS):
                 offenders.append(f"{path.relative_to(DOMAIN)} calls {node.func.id}()")
     assert offenders == []
+
+
+ENGINE = [*sorted(DOMAIN.rglob("*.py")), DOMAIN.parent / "service.py"]
+REAL_BACKENDS = ("xarm", "ljx8000", "realsense", "openpi", "openai", "http")
+
+
+def test_the_episode_engine_cannot_tell_which_backend_ran() -> None:
+    # switching a cell between sim and real devices is configuration only: neither the domain
+    # nor the episode service imports a device package or names a backend (a backend is only
+    # recorded, as each outcome event's `backend` string)
+    offenders = []
+    for path in ENGINE:
+        tree = ast.parse(path.read_text())
+        for name in _imports(tree):
+            if name.startswith(("app.cell", "app.sim", "app.workers")):
+                offenders.append(f"{path.name} imports {name}")
+        for node in ast.walk(tree):
+            if isinstance(node, ast.Constant) and isinstance(node.value, str) \
+                    and node.value in REAL_BACKENDS:
+                offenders.append(f"{path.name}:{node.lineno} names backend {node.value!r}")
+    assert len(ENGINE) > 10 and offenders == []
