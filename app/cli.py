@@ -113,20 +113,96 @@ def sim_place(serial: str, specimen: Path, spec: Path, configuration: str, seed:
     typer.echo(f"placed {serial} ({part.specimen['id']}) in {configuration}, seed {seed}")
 
 
-@ledger_cli.command("verify")
-def ledger_verify(data_dir: DataDir = None, database_url: DbUrl = None) -> None:
-    """Re-check the hash chain, stream versions and every blob; exit 1 on any problem."""
+@ledger_cli.command("keygen")
+def ledger_keygen(
+        private: Annotated[Path, typer.Option(help="private key file to write (PEM, mode 0600); "
+                                                   "keep it off the ledger's host")],
+        public: Annotated[Path, typer.Option(help="public key file to write (PEM)")]) -> None:
+    """Make an Ed25519 key pair for signing checkpoints; never overwrites a file."""
+    from app.ledger.checkpoint import CheckpointError, generate_key_pair
+
+    try:
+        kid = generate_key_pair(private, public)
+    except (CheckpointError, OSError) as exc:
+        raise typer.BadParameter(str(exc), param_hint="--private/--public") from None
+    typer.echo(f"key {kid}: private {private}, public {public}")
+
+
+@ledger_cli.command("checkpoint")
+def ledger_checkpoint(
+        key: Annotated[Path, typer.Option(help="private key (PEM) from `frame ledger keygen`")],
+        out: Annotated[Path, typer.Option(help="checkpoint file to write (JSON)")],
+        data_dir: DataDir = None, database_url: DbUrl = None) -> None:
+    """Verify the chain and write its head, signed, to a file an auditor keeps."""
+    from app.ledger.checkpoint import (
+        CheckpointError,
+        load_private_key,
+        take_checkpoint,
+        write_checkpoint,
+    )
+
+    try:
+        private_key = load_private_key(key)
+    except CheckpointError as exc:
+        raise typer.BadParameter(str(exc), param_hint="--key") from None
     c = bootstrap(cli_settings(data_dir, database_url))
     try:
-        report = c.ledger.verify(c.blobs)
+        checkpoint = take_checkpoint(c.ledger, private_key)
+    except CheckpointError as exc:
+        typer.echo(f"no checkpoint taken: {exc}", err=True)
+        raise typer.Exit(1) from None
+    finally:
+        c.close()
+    try:
+        write_checkpoint(checkpoint, out)
+    except OSError as exc:
+        raise typer.BadParameter(f"{out}: {exc.strerror}", param_hint="--out") from None
+    typer.echo(f"checkpoint position {checkpoint.position} hash {checkpoint.hash} "
+               f"key {checkpoint.key_id} written to {out}")
+
+
+@ledger_cli.command("verify")
+def ledger_verify(
+        data_dir: DataDir = None, database_url: DbUrl = None,
+        checkpoint: Annotated[Path | None, typer.Option(
+            help="a checkpoint file: also prove the ledger still extends it")] = None,
+        public_key: Annotated[Path | None, typer.Option(
+            help="public key (PEM) the checkpoint was signed with")] = None) -> None:
+    """Re-check the hash chain, stream versions, every blob and (given one) a checkpoint;
+    exit 1 on any problem."""
+    from app.ledger.checkpoint import (
+        CheckpointError,
+        load_public_key,
+        read_checkpoint,
+        verify_checkpoint,
+    )
+
+    if (checkpoint is None) != (public_key is None):
+        raise typer.BadParameter("give --checkpoint and --public-key together",
+                                 param_hint="--checkpoint/--public-key")
+    held = None
+    if checkpoint is not None and public_key is not None:
+        try:
+            held = read_checkpoint(checkpoint), load_public_key(public_key)
+        except CheckpointError as exc:
+            raise typer.BadParameter(str(exc), param_hint="--checkpoint/--public-key") from None
+    c = bootstrap(cli_settings(data_dir, database_url))
+    try:
+        report = (c.ledger.verify(c.blobs) if held is None
+                  else verify_checkpoint(c.ledger, *held, blobs=c.blobs))
     finally:
         c.close()
     typer.echo(f"checked {report.events_checked} events and {report.blobs_checked} blobs; "
                f"head position {report.head_position} hash {report.head_hash}")
     for p in report.problems:
         typer.echo(f"PROBLEM [{p.kind}] {p.message}", err=True)
+    first_bad = next((p.position for p in report.problems if p.position is not None), None)
+    if first_bad is not None:
+        typer.echo(f"first bad position: {first_bad}", err=True)
     if report.problems:
         raise typer.Exit(1)
+    if held is not None:
+        typer.echo(f"the ledger extends the checkpoint at {held[0].describe()}")
     typer.echo("ledger verified: no tampering found")
 
 
