@@ -240,11 +240,17 @@ class SimProfilerScene:
         table = raw_words(np.array([placement.z_offset_mm - face.part_height_mm]),
                           np.array([True]), self.z_offset_mm)[0]
         out[:] = table
-        keys = sorted({(round(u, 6), d) for u, _, d in where})
+        # so do rows beyond the face's ends: a sweep's run-up and run-out are answered at
+        # once, which keeps the stream's first callbacks on time (the profiler worker dates
+        # every profile from the earliest-arriving one)
+        lo, hi = -TABLE_REACH_MM, face.size_v_mm + TABLE_REACH_MM
+        on_face = [lo <= v <= hi for _, v, _ in where]
+        keys = sorted({(round(u, 6), d) for (u, _, d), on in zip(where, on_face, strict=True)
+                       if on})
         jobs = []
         for u_head, direction in keys:
             rows = [i for i, (u, _, d) in enumerate(where)
-                    if (round(u, 6), d) == (u_head, direction)]
+                    if on_face[i] and (round(u, 6), d) == (u_head, direction)]
             v = np.array([where[i][1] for i in rows])
             u = u_head + x_mm
             on = np.flatnonzero((u >= -TABLE_REACH_MM)
