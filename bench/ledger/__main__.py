@@ -1,0 +1,5 @@
+"""``python -m bench.ledger``: run the ledger benchmark."""
+
+from bench.ledger.run import main
+
+main()
