@@ -66,8 +66,13 @@ class RunningService:
     def wait_closed(self, http: httpx.Client, episode: str, timeout: float = 240) -> dict:
         """Poll an episode until it closes."""
         deadline = time.monotonic() + timeout
+        state: dict = {}
         while time.monotonic() < deadline:
-            state = http.get(f"/v1/episodes/{episode}").json()
+            r = http.get(f"/v1/episodes/{episode}")
+            if r.status_code == 503:        # the ledger is briefly unreachable: ask again
+                time.sleep(0.5)
+                continue
+            state = r.json()
             if state["closed"]:
                 return dict(state)
             time.sleep(0.25)
