@@ -1,0 +1,1 @@
+"""Bad-input suites: schemathesis over the served API, hypothesis over the validators."""
