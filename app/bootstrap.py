@@ -11,7 +11,7 @@ from functools import cached_property
 from pathlib import Path
 from typing import Literal
 
-from pydantic import SecretStr
+from pydantic import Field, SecretStr
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
 from app.catalog import Catalog
@@ -44,6 +44,9 @@ class Settings(BaseSettings):
     callback_backoff_base_s: float = 2.0   # wait after the first failed delivery, doubling
     callback_backoff_max_s: float = 300.0  # longest wait between two delivery attempts
     callback_max_age_s: float = 86400.0    # give a callback up this long after its episode closed
+    # the largest request body the API reads (413 beyond); at least the specification route's
+    # own 2 MB document limit
+    max_request_bytes: int = Field(default=4_000_000, ge=2_000_000)
     callback_allowed_hosts: str = ""       # comma list of callback hosts (*.suffix ok); "" = any
     callback_concurrency: int = 8          # deliveries one notifier keeps in flight
     cell_config: Path | None = None        # frame-cell/1 YAML choosing each device's backend

@@ -5,6 +5,7 @@ from __future__ import annotations
 from fastapi import FastAPI
 
 from app.api import problems
+from app.api.limits import BodySizeLimit
 from app.api.routes import (
     dashboard,
     episodes,
@@ -26,6 +27,8 @@ def create_app(container: Container | None = None) -> FastAPI:
                   description="Task-specified active metrological inspection.")
     app.state.container = container or bootstrap()
     problems.install(app)
+    # a body over the limit is refused before any route reads it (413 problem+json)
+    app.add_middleware(BodySizeLimit, max_bytes=app.state.container.settings.max_request_bytes)
     for module in (specifications, work_orders, episodes, reports, qif, reviews, risk, keys,
                    operations, dashboard):
         app.include_router(module.router)

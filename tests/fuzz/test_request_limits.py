@@ -165,3 +165,18 @@ def test_the_real_app_behind_the_limit_refuses_big_bodies_and_serves_the_rest(
             assert c.get("/healthz").json() == {"status": "ok"}
     finally:
         container.close()
+
+
+def test_the_service_installs_the_limit_from_its_settings(tmp_path: Path) -> None:
+    container = bootstrap(Settings(data_dir=tmp_path, max_request_bytes=2_500_000))
+    try:
+        with serving(create_app(container)) as c:
+            r = c.post("/v1/specifications", content=b"x" * 2_600_000,
+                       headers={"content-type": "application/yaml"})
+            assert r.status_code == 413 and r.json()["type"] == "urn:frame:problem:too-large"
+            assert r.headers["content-type"].startswith("application/problem+json")
+            small = c.post("/v1/specifications", content=b"x" * 2_400_000,
+                           headers={"content-type": "application/yaml"})
+            assert small.status_code == 401         # under the limit: the route's own checks
+    finally:
+        container.close()
