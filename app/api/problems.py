@@ -85,8 +85,9 @@ def install(app: FastAPI) -> None:
 
     @app.exception_handler(StarletteHTTPException)
     async def _http(request: Request, exc: StarletteHTTPException) -> JSONResponse:
-        return problem_response(request, Problem(
-            exc.status_code, "http-" + str(exc.status_code), str(exc.detail), str(exc.detail)))
+        return problem_response(request, Problem(   # keeping e.g. a 405's Allow header
+            exc.status_code, "http-" + str(exc.status_code), str(exc.detail), str(exc.detail),
+            headers=dict(exc.headers) if exc.headers else None))
 
     @app.exception_handler(OperationalError)
     async def _ledger_down(request: Request, exc: OperationalError) -> JSONResponse:

@@ -132,3 +132,21 @@ def test_an_unreachable_ledger_answers_503_with_a_problem(tmp_path: Path) -> Non
                         headers={"authorization": f"Bearer {key}"})
         body = assert_problem(r, 503)
         assert r.headers["retry-after"] == "5" and "nothing was stored" in body["detail"]
+
+
+def test_a_method_a_route_does_not_have_is_405_naming_the_allowed_ones(api: Client) -> None:
+    r = api.request("TRACE", "/healthz")
+    assert r.status_code == 405
+    assert r.headers["content-type"].startswith("application/problem+json")
+    assert r.headers["allow"] == "GET"
+
+
+def test_a_non_finite_number_in_a_specification_is_a_422_and_stores_nothing(api: Client) -> None:
+    doc = spec_document()
+    doc["requirements"][0]["nominal_mm"] = float("nan")
+    before = head(api)
+    r = api.post("/v1/specifications", content=yaml.safe_dump(doc),
+                 headers={"content-type": "application/yaml"})
+    assert r.status_code == 422, r.text
+    assert "requirements" in r.text and "finite" in r.text
+    assert head(api) == before

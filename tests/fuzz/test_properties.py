@@ -286,9 +286,6 @@ def test_validation_time_grows_linearly_with_the_number_of_requirements() -> Non
     assert large < 8 * small, f"4x the requirements took {large / small:.1f}x the time"
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "finding: float fields accept NaN and infinity (pydantic's default allow_inf_nan); the "
-    "ledger then refuses the payload, so POST /v1/specifications answers 500"))
 @pytest.mark.parametrize("value", [float("nan"), float("inf"), float("-inf")])
 def test_a_non_finite_number_in_a_specification_is_refused(value: float) -> None:
     doc = copy.deepcopy(DOCS["cube-l1"])

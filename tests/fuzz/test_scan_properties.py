@@ -249,19 +249,17 @@ def test_a_damaged_bolt_face_scan_measures_to_evidence_or_a_value_error(hm: Heig
     assert_measured([hm])
 
 
-@pytest.mark.xfail(strict=True, raises=IndexError, reason=(
-    "finding: scan_from_bytes accepts a (5, 0) map and footprint_truncated "
-    "(app/domain/metrology/openings.py) indexes its empty u axis"))
-def test_a_map_without_columns_is_refused_or_measured() -> None:
-    assert_measured([HeightMap(np.zeros((5, 0)), np.zeros((5, 0), np.uint8), META)])
+def test_a_map_without_columns_is_refused() -> None:
+    # once accepted, it crashed the measurement (footprint_truncated indexed an empty u axis)
+    with pytest.raises(ValueError, match="at least one row and one column"):
+        HeightMap(np.zeros((5, 0)), np.zeros((5, 0), np.uint8), META)
 
 
-@pytest.mark.xfail(strict=True, raises=ZeroDivisionError, reason=(
-    "finding: ScanMeta admits any positive pitch; at 1e-300 mm the pixel area underflows to 0 "
-    "and reconstruct_scene (app/domain/metrology/measure.py) divides by it"))
-def test_a_vanishing_pitch_is_refused_or_measured() -> None:
-    meta = replace(META, pitch_u_mm=1e-300, pitch_v_mm=1e-300)
-    assert_measured([HeightMap(np.zeros((50, 50)), np.zeros((50, 50), np.uint8), meta)])
+@pytest.mark.parametrize("pitch", [1e-300, 1e-5, 50.0])
+def test_a_pitch_no_profiler_samples_at_is_refused(pitch: float) -> None:
+    # at 1e-300 mm the pixel area underflowed to 0 and reconstruct_scene divided by it
+    with pytest.raises(ValueError, match="outside the"):
+        replace(META, pitch_u_mm=pitch)
 
 
 def declared_only(shape: tuple[int, int]) -> bytes:
@@ -271,9 +269,6 @@ def declared_only(shape: tuple[int, int]) -> bytes:
                     "meta.json": json.dumps(meta_document()).encode()})
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "finding: _read_array (app/domain/metrology/scan.py) lets numpy allocate the declared "
-    "shape (800 MB for 10^8 points) before it finds the data missing"))
 def test_a_declared_hundred_million_point_scan_is_refused_before_allocating() -> None:
     tracemalloc.start()
     try:
@@ -285,9 +280,6 @@ def test_a_declared_hundred_million_point_scan_is_refused_before_allocating() ->
     assert peak < 16e6, f"peak allocation {peak / 1e6:.0f} MB for a 1 kB archive"
 
 
-@pytest.mark.xfail(strict=True, raises=MemoryError, reason=(
-    "finding: a declared (10^6, 10^6) height.npy makes numpy raise MemoryError, which "
-    "_read_array does not turn into ScanFormatError"))
 def test_a_declared_shape_beyond_memory_is_a_scan_format_error() -> None:
     with pytest.raises(ScanFormatError):
         scan_from_bytes(declared_only((10**6, 10**6)))

@@ -52,6 +52,8 @@ FORMAT_VERSION = 2
 _ZIP_EPOCH = (1980, 1, 1, 0, 0, 0)
 _MEMBERS = ("height.npy", "code.npy", "meta.json")
 _TIMING = ("row_time_s", "pose_time_s", "pose_v_mm", "v_axis_mm")
+MIN_PITCH_MM, MAX_PITCH_MM = 1e-4, 10.0   # 0.1 µm (finer than any head) to 10 mm
+MAX_POINTS = 100_000_000   # 3200 columns x 30,000 rows: a 750 mm sweep at 25 µm
 _V1_MAX_CODE = 3
 
 
@@ -114,6 +116,9 @@ class ScanMeta:
             value = getattr(self, name)
             if not (math.isfinite(value) and value > 0.0):
                 raise ValueError(f"ScanMeta.{name} must be a positive finite number, got {value}")
+            if name != "z_range_mm" and not MIN_PITCH_MM <= value <= MAX_PITCH_MM:
+                raise ValueError(f"ScanMeta.{name} = {value} mm is outside the "
+                                 f"[{MIN_PITCH_MM}, {MAX_PITCH_MM}] mm any profiler samples at")
         for name in ("origin_u_mm", "origin_v_mm", "z_center_mm"):
             if not math.isfinite(getattr(self, name)):
                 raise ValueError(f"ScanMeta.{name} must be finite")
@@ -162,6 +167,9 @@ class HeightMap:
     def __post_init__(self) -> None:
         if self.height.ndim != 2:
             raise ValueError(f"height must be 2-D (Nv, Nu), got shape {self.height.shape}")
+        if 0 in self.height.shape:
+            raise ValueError(f"a height map has at least one row and one column, got shape "
+                             f"{self.height.shape}")
         if self.height.shape != self.code.shape:
             raise ValueError(
                 f"height shape {self.height.shape} differs from code shape {self.code.shape}"
@@ -250,11 +258,29 @@ def scan_to_bytes(hm: HeightMap, extra_meta: Mapping[str, Any] | None = None) ->
     return buffer.getvalue()
 
 
+_NPY_HEADERS = {(1, 0): np.lib.format.read_array_header_1_0,
+                (2, 0): np.lib.format.read_array_header_2_0}
+
+
 def _read_array(archive: zipfile.ZipFile, name: str) -> np.ndarray:
+    """A member's array, its declared size checked against the member's before anything is
+    allocated (a header may declare 10^8 points over a few bytes of data)."""
     try:
+        size = archive.getinfo(name).file_size
+        with archive.open(name) as stream:
+            version = np.lib.format.read_magic(stream)
+            if version not in _NPY_HEADERS:
+                raise ScanFormatError(f"{name}: .npy format version {version} is not supported")
+            shape, _, dtype = _NPY_HEADERS[version](stream)
+            points = math.prod(shape)
+            if points > MAX_POINTS or points * dtype.itemsize > size:
+                raise ScanFormatError(f"{name}: declares {shape} {dtype} in a {size}-byte "
+                                      f"member (a scan holds at most {MAX_POINTS} points)")
         with archive.open(name) as stream:
             array = np.lib.format.read_array(stream, allow_pickle=False)
-    except (ValueError, OSError, EOFError, zipfile.BadZipFile) as error:
+    except ScanFormatError:
+        raise
+    except (ValueError, OSError, EOFError, KeyError, zipfile.BadZipFile) as error:
         raise ScanFormatError(f"{name}: not a readable .npy array ({error})") from error
     if not isinstance(array, np.ndarray):
         raise ScanFormatError(f"{name}: not an array")

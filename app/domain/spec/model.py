@@ -19,7 +19,8 @@ SPEC_SCHEMA = "frame-spec/1"
 
 
 class _Frozen(BaseModel):
-    model_config = ConfigDict(frozen=True, extra="forbid")
+    # NaN and infinities (which JSON parsers accept) are no dimension, tolerance or weight
+    model_config = ConfigDict(frozen=True, extra="forbid", allow_inf_nan=False)
 
 
 class Concept(_Frozen):
@@ -219,4 +220,5 @@ class Specification(_Frozen):
     verdict_rule: VerdictRule = VerdictRule()
     presentation: Presentation
 
-    model_config = ConfigDict(frozen=True, extra="forbid", populate_by_name=True)
+    model_config = ConfigDict(frozen=True, extra="forbid", populate_by_name=True,
+                              allow_inf_nan=False)
