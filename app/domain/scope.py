@@ -75,22 +75,21 @@ def expand(index: SpecIndex, concepts: Iterable[str]) -> dict[str, str]:
     same scope, whatever order they were proposed in.
     """
     via: dict[str, str] = {}
-    seen: set[str] = set()
-
-    def walk(cid: str, root: str) -> None:
-        if cid in seen:
-            return
-        seen.add(cid)
-        concept = index.concepts[cid]
-        for rid in concept.requirements:
-            via.setdefault(rid, root)
-            for constituent in index.requirements[rid].relates:   # declared dependencies
-                via.setdefault(constituent, root)
-        for inc in concept.includes:
-            walk(inc, root)
-
-    for cid in concepts:
-        seen.clear()
-        walk(cid, cid)
+    for root in concepts:
+        # depth first in declaration order, as a recursion would go, without recursing (a
+        # specification may nest concepts thousands deep)
+        seen: set[str] = set()
+        stack = [root]
+        while stack:
+            cid = stack.pop()
+            if cid in seen:
+                continue
+            seen.add(cid)
+            concept = index.concepts[cid]
+            for rid in concept.requirements:
+                via.setdefault(rid, root)
+                for constituent in index.requirements[rid].relates:   # declared dependencies
+                    via.setdefault(constituent, root)
+            stack.extend(reversed(concept.includes))
     order = [r.id for r in index.spec.requirements]
     return {rid: via[rid] for rid in order if rid in via}

@@ -8,8 +8,8 @@ be stored (strict JSON, the same revision when re-read). Inputs are shipped spec
 random parts replaced, deleted, duplicated or extended, deep and wide concept graphs, unknown
 identifiers, unicode and wrong units; scans are fuzzed in test_scan_properties.py.
 
-Inputs the code does not yet survive are pinned by `xfail(strict=True)` tests named after the
-finding: when the fix lands they pass, strict xfail turns that into a failure, and the mark goes.
+Each input the code once did not survive (a finding of this suite) has a plain test of its
+own, named after what it now does.
 
 `FRAME_FUZZ_EXAMPLES` (default 40) sets the examples per property; `=2000` runs it large.
 """
@@ -23,7 +23,7 @@ import time
 from typing import Any
 
 import pytest
-from hypothesis import HealthCheck, event, example, given, settings
+from hypothesis import HealthCheck, currently_in_test_context, event, example, given, settings
 from hypothesis import strategies as st
 from pydantic import ValidationError
 
@@ -79,10 +79,16 @@ def outcome(document: Any) -> Specification | None:
         assert exc.errors and str(exc)
         for err in exc.errors:
             assert isinstance(err.path, str) and isinstance(err.message, str) and err.message
-        event("specification refused")
+        _event("specification refused")
         return None
-    event("specification accepted")
+    _event("specification accepted")
     return spec
+
+
+def _event(name: str) -> None:
+    """Count an outcome in hypothesis's statistics when a hypothesis test is running."""
+    if currently_in_test_context():
+        event(name)
 
 
 def assert_storable(spec: Specification) -> None:
@@ -171,7 +177,7 @@ def test_every_unknown_identifier_is_named_in_the_refusal(
     items, field_name, many = ref
     if not doc.get(items):
         return
-    # a relation names no region or datum of its own (see the xfail below)
+    # a relation names no region or datum of its own (its datums are checked: see below)
     item = data.draw(st.sampled_from([x for x in doc[items] if not x.get("relates")]))
     known = {x["id"] for section in ("concepts", "regions", "features", "datums", "requirements")
              for x in doc.get(section, [])}
@@ -182,9 +188,6 @@ def test_every_unknown_identifier_is_named_in_the_refusal(
     assert unknown in {e.identifier for e in refused.value.errors}, refused.value.errors
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "finding: check_requirement (app/domain/spec/checks.py) returns after checking a relation, "
-    "so a relation's datums are never looked up: an unknown datum id is accepted"))
 def test_an_unknown_datum_on_a_relation_is_named_in_the_refusal() -> None:
     doc = copy.deepcopy(DOCS["block-l1"])
     relation = next(r for r in doc["requirements"] if r.get("relates"))
@@ -251,9 +254,6 @@ def test_concept_graphs_expand_or_are_refused_as_cycles(depth: int, shape: str) 
     assert_graph_outcome(depth, shape)
 
 
-@pytest.mark.xfail(strict=True, raises=RecursionError, reason=(
-    "finding: _concept_cycles (app/domain/spec/validate.py) and expand (app/domain/scope.py) "
-    "recurse once per level; a 2,000-deep chain is a RecursionError, a 500 over HTTP"))
 @pytest.mark.parametrize("shape", ["chain", "ring"])
 def test_a_concept_graph_two_thousand_deep_is_validated_without_recursion(shape: str) -> None:
     assert_graph_outcome(2_000, shape)
@@ -278,9 +278,6 @@ def validation_seconds(doc: dict[str, Any]) -> float:
     return min(times)
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "finding: check_requirement and _check_relation (app/domain/spec/checks.py) rebuild their "
-    "id lookups per requirement, so validation is quadratic: 10,000 relations (1 MB) take ~70 s"))
 def test_validation_time_grows_linearly_with_the_number_of_requirements() -> None:
     small, large = validation_seconds(with_relations(400)), validation_seconds(with_relations(1600))
     assert large < 8 * small, f"4x the requirements took {large / small:.1f}x the time"

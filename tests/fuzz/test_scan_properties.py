@@ -9,8 +9,8 @@ of face_A must come back with a record per requirement, and an admissible record
 value. A declared size must be checked against the bytes that are there before anything is
 allocated: tracemalloc sees numpy's allocations, so the test bounds the peak.
 
-As in test_properties.py, inputs the code does not survive yet are strict xfails named after
-the finding. `FRAME_FUZZ_EXAMPLES` sets the examples per property.
+As in test_properties.py, each input the code once did not survive has a test of its own.
+`FRAME_FUZZ_EXAMPLES` sets the examples per property.
 """
 
 from __future__ import annotations

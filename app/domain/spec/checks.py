@@ -3,13 +3,17 @@
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 from app.domain.spec.model import (
     FEATURE_CHARACTERISTICS,
     REGION_CHARACTERISTICS,
     RELATION_CHARACTERISTICS,
     UPPER_LIMIT_CHARACTERISTICS,
+    Datum,
     Feature,
+    Region,
+    Requirement,
     Specification,
 )
 from app.domain.spec.validate_types import SpecError
@@ -50,6 +54,30 @@ def reach_from(f: Feature, u_mm: float, v_mm: float) -> float:
                for sl in (-1.0, 1.0) for sw in (-1.0, 1.0))
 
 
+@dataclass(frozen=True)
+class _Lookups:
+    regions: dict[str, Region]
+    features: dict[str, Feature]
+    datums: dict[str, Datum]
+    requirements: dict[str, Requirement]
+
+
+_LAST: list[tuple[Specification, _Lookups]] = []
+
+
+def _lookups(spec: Specification) -> _Lookups:
+    """The specification's id lookups, built once per specification: the checks below run
+    once per item, and rebuilding them each time made validation quadratic (10,000 relations
+    took a minute)."""
+    last = _LAST[0] if _LAST else None
+    if last is not None and last[0] is spec:
+        return last[1]
+    built = _Lookups({g.id: g for g in spec.regions}, {f.id: f for f in spec.features},
+                     {d.id: d for d in spec.datums}, {q.id: q for q in spec.requirements})
+    _LAST[:] = [(spec, built)]
+    return built
+
+
 def check_feature(spec: Specification, i: int, errors: list[SpecError]) -> None:
     """Fields a feature type needs, nesting of counterbores, and fit inside its region."""
     f = spec.features[i]
@@ -59,7 +87,7 @@ def check_feature(spec: Specification, i: int, errors: list[SpecError]) -> None:
         errors.append(SpecError(f"{p}.{name}", f"a {f.type} needs {name}", f.id))
     if missing:
         return
-    reg = next((g for g in spec.regions if g.id == f.region), None)
+    reg = _lookups(spec).regions.get(f.region)
     if reg is None:
         errors.append(SpecError(f"{p}.region", f"unknown region '{f.region}'", f.region))
         return
@@ -106,7 +134,7 @@ def _limits(p: str, rid: str, characteristic: str, nominal: float | None, tol: f
 def _check_relation(spec: Specification, i: int, errors: list[SpecError]) -> None:
     r = spec.requirements[i]
     p = f"requirements[{i}]"
-    by_id = {q.id: q for q in spec.requirements}
+    by_id = _lookups(spec).requirements
     if len(r.relates) != 2 or r.region is not None or r.feature is not None:
         errors.append(SpecError(f"{p}.relates", f"{r.characteristic} relates exactly two "
                                 "requirements and names no region or feature", r.id))
@@ -138,14 +166,16 @@ def check_requirement(spec: Specification, i: int, errors: list[SpecError]) -> N
     r = spec.requirements[i]
     p = f"requirements[{i}]"
     _limits(p, r.id, r.characteristic, r.nominal_mm, r.tolerance_mm, r.upper_limit_mm, errors)
+    look = _lookups(spec)
+    regions, features, datums = look.regions, look.features, look.datums
     if r.characteristic in RELATION_CHARACTERISTICS:
         _check_relation(spec, i, errors)
+        for j, d in enumerate(r.datums):
+            if d not in datums:
+                errors.append(SpecError(f"{p}.datums[{j}]", f"unknown datum '{d}'", d))
         return
     if r.relates:
         errors.append(SpecError(f"{p}.relates", "only relations relate requirements", r.id))
-    regions = {g.id for g in spec.regions}
-    features = {f.id: f for f in spec.features}
-    datums = {d.id: d for d in spec.datums}
     if r.region is None or r.region not in regions:
         errors.append(SpecError(f"{p}.region", f"unknown region '{r.region}'", r.region))
     if r.characteristic in REGION_CHARACTERISTICS:
@@ -177,7 +207,7 @@ def check_requirement(spec: Specification, i: int, errors: list[SpecError]) -> N
                 "single-sided acquisition needs the frame on the scanned region", d))
     if r.characteristic in _LOCATED:
         kinds = [(datums[d].primitive, datums[d].edge) for d in r.datums if d in datums]
-        circle = any(g.id == r.region and g.shape == "circle" for g in spec.regions)
+        circle = r.region in regions and regions[r.region].shape == "circle"
         frame, text = ((_AXIS_FRAME, "plane | axis | feature") if circle
                        else (_EDGE_FRAME, "plane | edge v_min | edge u_min"))
         if kinds != frame:

@@ -69,26 +69,30 @@ def _duplicates(path: str, ids: list[str]) -> list[SpecError]:
 def _concept_cycles(spec: Specification) -> list[SpecError]:
     graph = {c.id: c.includes for c in spec.concepts}
     index = {c.id: i for i, c in enumerate(spec.concepts)}
-    state: dict[str, int] = {}
+    state: dict[str, int] = {}      # 1: on the current path, 2: done
     errors: list[SpecError] = []
-
-    def visit(node: str, trail: list[str]) -> None:
-        state[node] = 1
-        for nxt in graph.get(node, ()):
-            if nxt not in graph:
+    for c in spec.concepts:         # depth first with an explicit stack: graphs may be deep
+        if c.id in state:
+            continue
+        state[c.id], trail = 1, [c.id]
+        stack = [iter(graph[c.id])]
+        while stack:
+            nxt = next(stack[-1], None)
+            if nxt is None:
+                state[trail.pop()] = 2
+                stack.pop()
+            elif nxt not in graph:
                 continue
-            if state.get(nxt) == 1:
+            elif state.get(nxt) == 1:
                 cycle = " -> ".join([*trail[trail.index(nxt) :], nxt])
                 errors.append(
-                    SpecError(f"concepts[{index[node]}].includes", f"expansion cycle {cycle}", nxt)
+                    SpecError(f"concepts[{index[trail[-1]]}].includes", f"expansion cycle {cycle}",
+                              nxt)
                 )
             elif nxt not in state:
-                visit(nxt, [*trail, nxt])
-        state[node] = 2
-
-    for c in spec.concepts:
-        if c.id not in state:
-            visit(c.id, [c.id])
+                state[nxt] = 1
+                trail.append(nxt)
+                stack.append(iter(graph[nxt]))
     return errors
 
 
