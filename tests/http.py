@@ -6,6 +6,7 @@ import threading
 import time
 from collections.abc import Iterator
 from contextlib import contextmanager
+from typing import Any
 
 import httpx
 import uvicorn
@@ -17,12 +18,10 @@ from app.processes import free_port
 
 
 @contextmanager
-def serve_in_thread(container: Container, roles: tuple[str, ...] = ROLES
-                    ) -> Iterator[httpx.Client]:
-    """Serve the API over real HTTP; yields a client bound to it, carrying a key with `roles`
-    (every role unless told otherwise)."""
+def serving(app: Any, headers: dict[str, str] | None = None) -> Iterator[httpx.Client]:
+    """Serve an ASGI app with uvicorn in a thread; yields a client bound to it."""
     port = free_port()
-    server = uvicorn.Server(uvicorn.Config(create_app(container), host="127.0.0.1", port=port,
+    server = uvicorn.Server(uvicorn.Config(app, host="127.0.0.1", port=port,
                                            log_level="warning", lifespan="off"))
     thread = threading.Thread(target=server.run, daemon=True)
     thread.start()
@@ -32,13 +31,22 @@ def serve_in_thread(container: Container, roles: tuple[str, ...] = ROLES
             raise RuntimeError("uvicorn did not start")
         time.sleep(0.02)
     try:
-        headers = {"authorization": f"Bearer {issue_key(container, roles)}"} if roles else {}
         with httpx.Client(base_url=f"http://127.0.0.1:{port}", timeout=30,
-                          headers=headers) as client:
+                          headers=headers or {}) as client:
             yield client
     finally:
         server.should_exit = True
         thread.join(10)
+
+
+@contextmanager
+def serve_in_thread(container: Container, roles: tuple[str, ...] = ROLES
+                    ) -> Iterator[httpx.Client]:
+    """Serve the API over real HTTP; yields a client bound to it, carrying a key with `roles`
+    (every role unless told otherwise)."""
+    headers = {"authorization": f"Bearer {issue_key(container, roles)}"} if roles else {}
+    with serving(create_app(container), headers) as client:
+        yield client
 
 
 def issue_key(container: Container, roles: tuple[str, ...] = ROLES, label: str = "test") -> str:

@@ -8,15 +8,11 @@ middleware in front of the real app, whose specification route reads its own bod
 
 from __future__ import annotations
 
-import threading
-import time
 from collections.abc import Iterator
-from contextlib import contextmanager
 from pathlib import Path
 
 import httpx
 import pytest
-import uvicorn
 from fastapi import FastAPI, Request
 from pydantic import BaseModel
 
@@ -24,9 +20,8 @@ from app.api import problems
 from app.api.app import create_app
 from app.api.limits import BodySizeLimit
 from app.bootstrap import Settings, bootstrap
-from app.processes import free_port
 from tests.factories import SPECS
-from tests.http import issue_key
+from tests.http import issue_key, serving
 
 LIMIT = 1_000
 
@@ -35,27 +30,6 @@ class Note(BaseModel):
     """A body FastAPI parses itself."""
 
     text: str
-
-
-@contextmanager
-def serving(app: FastAPI) -> Iterator[httpx.Client]:
-    """Serve an ASGI app with uvicorn in a thread; yields a client bound to it."""
-    port = free_port()
-    server = uvicorn.Server(uvicorn.Config(app, host="127.0.0.1", port=port,
-                                           log_level="critical", lifespan="off"))
-    thread = threading.Thread(target=server.run, daemon=True)
-    thread.start()
-    deadline = time.monotonic() + 20
-    while not server.started:
-        if time.monotonic() > deadline or not thread.is_alive():
-            raise RuntimeError("uvicorn did not start")
-        time.sleep(0.02)
-    try:
-        with httpx.Client(base_url=f"http://127.0.0.1:{port}", timeout=30) as client:
-            yield client
-    finally:
-        server.should_exit = True
-        thread.join(10)
 
 
 @pytest.fixture(scope="module")
