@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from fastapi import FastAPI
 
-from app.api import problems
+from app.api import openapi, problems
 from app.api.limits import BodySizeLimit
 from app.api.routes import (
     dashboard,
@@ -32,6 +32,7 @@ def create_app(container: Container | None = None) -> FastAPI:
     for module in (specifications, work_orders, episodes, reports, qif, reviews, risk, keys,
                    operations, dashboard):
         app.include_router(module.router)
+    openapi.install(app)
 
     @app.get("/healthz", tags=["operations"])
     def healthz() -> dict[str, str]:

@@ -150,3 +150,17 @@ def test_a_non_finite_number_in_a_specification_is_a_422_and_stores_nothing(api:
     assert r.status_code == 422, r.text
     assert "requirements" in r.text and "finite" in r.text
     assert head(api) == before
+
+
+def test_the_openapi_document_describes_errors_as_the_api_sends_them(api: Client) -> None:
+    doc = api.get("/openapi.json").json()
+    problem = doc["components"]["schemas"]["ProblemDetails"]
+    assert {"type", "title", "status", "detail", "instance"} <= set(problem["required"])
+    assert "HTTPValidationError" not in doc["components"]["schemas"]
+    post = doc["paths"]["/v1/work-orders"]["post"]["responses"]
+    for status in ("422", "4XX", "503"):
+        assert list(post[status]["content"]) == ["application/problem+json"], status
+    r = api.post("/v1/work-orders", json={"order_id": ""})
+    assert r.status_code == 422
+    assert r.headers["content-type"].startswith("application/problem+json")
+    assert set(problem["required"]) <= set(r.json())

@@ -7,10 +7,9 @@ specification revision, a work order or a plot is drawn either by schemathesis o
 that exist, so the deep paths (reports, PDF, QIF, plots of a closed episode) are fuzzed too.
 
 What must hold for every generated request, valid or not (positive and negative generation):
-no 5xx; a documented response body matches its schema; every 4xx is an RFC 9457 problem
-document whose `status` is the response's. `FRAME_FUZZ_STRICT=1` adds schemathesis's
-documentation checks (undocumented status codes, content types and headers), which the OpenAPI
-document does not meet yet: it lists no 4xx but FastAPI's 422, and that one as application/json.
+no 5xx; a documented response body matches its schema; the status code, content type and
+headers are the documented ones (app/api/openapi.py documents every error as problem+json);
+every 4xx is an RFC 9457 problem document whose `status` is the response's.
 
 CI runs a few examples per operation (about 30 s); `FRAME_FUZZ_EXAMPLES=200` runs it large, and
 `FRAME_FUZZ_SEED` replays a run (the seed is printed with the tally at the end).
@@ -42,11 +41,8 @@ from tests.http import serve_in_thread
 
 EXAMPLES = int(os.environ.get("FRAME_FUZZ_EXAMPLES", "8"))
 SEED = int(os.environ.get("FRAME_FUZZ_SEED") or random.SystemRandom().getrandbits(64))
-STRICT = os.environ.get("FRAME_FUZZ_STRICT") == "1"
-CHECK_NAMES = ["not_a_server_error", "response_schema_conformance"]
-if STRICT:
-    CHECK_NAMES += ["status_code_conformance", "content_type_conformance",
-                    "response_headers_conformance"]
+CHECK_NAMES = ["not_a_server_error", "response_schema_conformance", "status_code_conformance",
+               "content_type_conformance", "response_headers_conformance"]
 CHECKS: list[CheckFunction] = [getattr(checks, name) for name in CHECK_NAMES]
 # Collection lists the operations from the app itself (nothing is connected to); the test below
 # holds the document the running service serves to the same list.
