@@ -29,6 +29,16 @@ class WorkOrderCreate(BaseModel):
             "http(s) URL the outcome is POSTed to when the episode closes, retried with backoff "
             "until a 2xx; each delivery carries an Idempotency-Key header"))
 
+    @field_validator("instruction", "cell")
+    @classmethod
+    def _printable(cls, text: str) -> str:
+        # stored for good and shown in reports: no control characters or lone surrogates
+        bad = next((c for c in text if (ord(c) < 32 and c not in "\n\t")
+                    or 0x7F <= ord(c) < 0xA0 or 0xD800 <= ord(c) <= 0xDFFF), None)
+        if bad is not None:
+            raise ValueError(f"contains the control character U+{ord(bad):04X}")
+        return text
+
     @field_validator("callback_url")
     @classmethod
     def _no_credentials(cls, url: AnyHttpUrl | None) -> AnyHttpUrl | None:

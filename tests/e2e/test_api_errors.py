@@ -164,3 +164,18 @@ def test_the_openapi_document_describes_errors_as_the_api_sends_them(api: Client
     assert r.status_code == 422
     assert r.headers["content-type"].startswith("application/problem+json")
     assert set(problem["required"]) <= set(r.json())
+
+
+@pytest.mark.parametrize("field, value", [("instruction", "verify\x00 the bolts"),
+                                          ("cell", "cell\x1b[2J")])
+def test_a_control_character_in_a_work_order_is_refused_naming_the_field(
+        api: Client, field: str, value: str) -> None:
+    rev = api.post("/v1/specifications", content=(SPECS / "cube-l1.yaml").read_bytes(),
+                   headers={"content-type": "application/yaml"}).json()["revision"]
+    order = {"order_id": "WO-CTRL", "specification": rev, "part_serial": "P-1",
+             "instruction": "verify the bolt pattern", field: value}
+    before = head(api)
+    r = api.post("/v1/work-orders", json=order)
+    assert r.status_code == 422, r.text
+    assert field in r.text and "control character" in r.text
+    assert head(api) == before
