@@ -542,3 +542,15 @@ def test_frame_worker_reads_the_cell_config_from_the_option_or_the_environment(
     out = runner.invoke(cli, ["worker", "--role", "model", "--backend", "openai",
                               "--data-dir", str(tmp_path)])
     assert out.exit_code == 2 and "drop --backend" in out.output
+
+
+def test_camera_devices_are_handed_only_to_the_cameras_of_a_cell_config(tmp_path: Path) -> None:
+    container = bootstrap(Settings(data_dir=tmp_path))
+    try:
+        cell = load_cell_config(SIM_CELL)
+        with pytest.raises(ValueError, match="camera_devices names arm_camera; the cameras are"):
+            cell_handlers("robot", cell, container, camera_devices={"arm_camera": object()})
+        with pytest.raises(ValueError, match="need a cell configuration"):
+            handlers_for("robot", container, camera_devices={"wrist_camera": object()})
+    finally:
+        container.close()
