@@ -42,14 +42,14 @@ import time
 import zlib
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
-from types import TracebackType
-from typing import Any, Self
+from typing import Any
 
 import httpx
 import numpy as np
 
 from app.cell.config import SegmenterDevice
 from app.cell.devices import DeviceFault, DeviceReport, DeviceUnreachable
+from app.cell.http_client import OwnedHttpClient
 
 DEVICE = "segmenter"
 RETRYABLE_STATUS = frozenset({408, 429, 500, 502, 503, 504})
@@ -137,7 +137,7 @@ def encode_png(image: np.ndarray) -> bytes:
 # ---- the client --------------------------------------------------------------------------------
 
 
-class SegmentationClient:
+class SegmentationClient(OwnedHttpClient):
     """The `http` segmenter backend: our contract over httpx, with bounded retries."""
 
     def __init__(self, cfg: SegmenterDevice, *, max_retries: int | None = None,
@@ -147,28 +147,13 @@ class SegmentationClient:
                  sleep: Callable[[float], None] = time.sleep) -> None:
         if not cfg.url:
             raise ValueError("devices.segmenter.url: the http backend needs the service's URL")
-        if client is not None and transport is not None:
-            raise ValueError("pass either an httpx.Client or a transport, not both")
         max_retries = cfg.max_retries if max_retries is None else max_retries
         if max_retries < 0 or backoff_s < 0 or max_backoff_s < 0:
             raise ValueError("max_retries and the backoff must not be negative")
         self.url, self.timeout, self.min_score = cfg.url.rstrip("/"), cfg.timeout_s, cfg.min_score
         self.max_retries, self.backoff_s = max_retries, backoff_s
         self.max_backoff_s, self._sleep = max_backoff_s, sleep
-        self._owns_client = client is None
-        self._client = client or httpx.Client(transport=transport)
-
-    def close(self) -> None:
-        """Close the HTTP client, unless it was passed in."""
-        if self._owns_client:
-            self._client.close()
-
-    def __enter__(self) -> Self:
-        return self
-
-    def __exit__(self, exc_type: type[BaseException] | None, exc: BaseException | None,
-                 tb: TracebackType | None) -> None:
-        self.close()
+        super().__init__(client, transport)
 
     def health(self) -> dict[str, str]:
         """GET /v1/health: the served model and its version."""

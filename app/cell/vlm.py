@@ -34,13 +34,13 @@ import os
 import time
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
-from types import TracebackType
-from typing import Any, Self
+from typing import Any
 
 import httpx
 
 from app.cell.config import VlmDevice
 from app.cell.devices import DeviceFault, DeviceReport, DeviceUnreachable
+from app.cell.http_client import OwnedHttpClient
 
 DEVICE = "vlm"
 RETRYABLE_STATUS = frozenset({408, 429, 500, 502, 503, 504})
@@ -169,7 +169,7 @@ class _ModelFault(Exception):
         super().__init__(message)
 
 
-class ChatCompletions:
+class ChatCompletions(OwnedHttpClient):
     """One OpenAI-compatible chat-completions endpoint asked for schema-constrained JSON."""
 
     def __init__(self, base_url: str, model: str, *, api_key: str | None = None,
@@ -179,8 +179,6 @@ class ChatCompletions:
                  transport: httpx.BaseTransport | None = None,
                  temperature: float | None = 0.0,
                  sleep: Callable[[float], None] = time.sleep) -> None:
-        if client is not None and transport is not None:
-            raise ValueError("pass either an httpx.Client or a transport, not both")
         if max_retries < 0 or max_reasks < 0 or backoff_s < 0 or max_backoff_s < 0:
             raise ValueError("max_retries, max_reasks and the backoff must not be negative")
         self.url = f"{base_url.rstrip('/')}/chat/completions"
@@ -188,20 +186,7 @@ class ChatCompletions:
         self.max_retries, self.max_reasks = max_retries, max_reasks
         self.backoff_s, self.max_backoff_s, self._sleep = backoff_s, max_backoff_s, sleep
         self._headers = {"Authorization": f"Bearer {api_key}"} if api_key else {}
-        self._owns_client = client is None
-        self._client = client or httpx.Client(transport=transport)
-
-    def close(self) -> None:
-        """Close the HTTP client, unless it was passed in (then its owner closes it)."""
-        if self._owns_client:
-            self._client.close()
-
-    def __enter__(self) -> Self:
-        return self
-
-    def __exit__(self, exc_type: type[BaseException] | None, exc: BaseException | None,
-                 tb: TracebackType | None) -> None:
-        self.close()
+        super().__init__(client, transport)
 
     def ask(self, messages: list[dict[str, Any]], name: str, schema: dict[str, Any],
             shape: Mapping[str, type]) -> Answer:
