@@ -5,7 +5,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: demo test setup lint typecheck bench clean
+.PHONY: demo test test-random setup lint typecheck bench clean
 
 $(STAMP): pyproject.toml
 	@# open3d-cpu needs libusb at import time; install it from Debian's packages if missing.
@@ -33,6 +33,12 @@ demo: $(STAMP)
 test: $(STAMP)
 	@$(BIN)/ruff check app tests bench migrations
 	@set +e; $(BIN)/python -m pytest -q $(PYTEST_ARGS); rc=$$?; \
+	 if [ $$rc -eq 5 ]; then echo "pytest collected no tests: failing"; exit 1; fi; exit $$rc
+
+# the whole suite in a shuffled order (pytest-randomly); SEED=N repeats the order it printed
+test-random: $(STAMP)
+	@set +e; seed=$${SEED:-$$(( RANDOM * 32768 + RANDOM ))}; echo "random order: SEED=$$seed"; \
+	 $(BIN)/python -m pytest -q -p randomly --randomly-seed=$$seed $(PYTEST_ARGS); rc=$$?; \
 	 if [ $$rc -eq 5 ]; then echo "pytest collected no tests: failing"; exit 1; fi; exit $$rc
 
 typecheck: $(STAMP)

@@ -14,10 +14,16 @@ from datetime import UTC, datetime, timedelta
 from pathlib import Path
 
 import pytest
+from hypothesis import settings
 from sqlalchemy import Engine, create_engine, text
 from sqlalchemy.engine import make_url
 
 from app.ledger import Ledger
+
+# No hypothesis example is held to a wall-clock deadline (its default is 200 ms): on a loaded
+# 2-core host an example's time says nothing about the code. Timing belongs in bench/.
+settings.register_profile("frame", deadline=None)
+settings.load_profile("frame")
 
 DEFAULT_PG_URL = "postgresql+psycopg://postgres@127.0.0.1:5432/test"
 BACKENDS = [

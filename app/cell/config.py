@@ -289,10 +289,16 @@ class ScanStation(_Strict):
     # head's X = 0 lies from the TCP along +u (app/cell/profiler.py)
     z_offset_mm: float = 0.0
     u_offset_mm: float = 0.0
-    # the measurement arm's pose reads during a sweep, and the window their log is smoothed
-    # over (app/cell/pose_log.py; 0 = as read)
-    pose_log_hz: float = Field(default=100.0, gt=0, le=1000)
+    # the window the measurement arm's pose log is smoothed over (app/cell/pose_log.py; 0 =
+    # as the controller reports it)
     pose_smoothing_s: float = Field(default=0.04, ge=0, le=1)
+    # sweep synchronisation (app/cell/profiler.py): the measurement arm's controller output
+    # (0-7 CO0-7, 8-15 DO0-7) wired to the profiler's encoder input, switched on when the TCP
+    # comes within `sync_radius_mm` of the patch's leading edge; `sync_lag_s`: the calibrated
+    # delay from that crossing to the profiler counting the edge
+    sync_output: int = Field(default=0, ge=0, le=15)
+    sync_radius_mm: float = Field(default=0.05, ge=0, le=5)
+    sync_lag_s: float = Field(default=0.0, ge=-0.05, le=0.05)
 
     @model_validator(mode="after")
     def _along_axis(self) -> ScanStation:

@@ -75,6 +75,36 @@ class Arm(Protocol):
         ...
 
 
+class PoseLog(Protocol):
+    """A pose log stamped by the arm's own clock (`app/cell/xarm_realtime.py`)."""
+
+    def start(self) -> PoseLog:
+        """Begin logging."""
+        ...
+
+    def stop(self, *, await_settled: bool = True) -> tuple[np.ndarray, list[Pose]]:
+        """End it: ((K,) arm-clock times s, K poses)."""
+        ...
+
+
+class SweepArm(Arm, Protocol):
+    """The measurement arm: an arm that logs its pose on its own clock and switches a
+    controller output at a point of its path (the profiler's sweep synchronisation)."""
+
+    def pose_log(self) -> PoseLog:
+        """A new, unstarted pose log."""
+        ...
+
+    def output_at(self, io: int, value: int, pose: Pose, radius_mm: float) -> None:
+        """Switch controller output `io` to `value` when the TCP comes within `radius_mm` of
+        `pose`'s position (armed now, fired by the controller during a later motion)."""
+        ...
+
+    def set_output(self, io: int, value: int) -> None:
+        """Set controller output `io` to `value` (after the motions already queued)."""
+        ...
+
+
 @dataclass(frozen=True)
 class Intrinsics:
     """Pinhole intrinsics of a camera stream (pixels) with its distortion model."""

@@ -4,11 +4,12 @@ The library is the user's own licensed copy (``devices.profiler.library_path``),
 :class:`LjxLibrary` loads it and declares every function used; :class:`LjxProfiler` opens the
 controller, writes the Z window and sampling frequency the acquisition planner chose, and
 acquires either a batch (``StartMeasure`` + ``GetBatchProfile`` reads of at most 255 profiles,
-decoded by ``app.domain.metrology.ljx``) or a high-speed stream (the library calls back from
-its own thread; each callback's profiles are stamped with the host's ``time.monotonic`` for the
-pose-synchronised sweep). Every nonzero return code becomes a ``DeviceFault`` naming the
-function, the code's meaning and, for a controller-side refusal, the controller's own errors
-(``LJX8IF_GetError``); a failed open is a ``DeviceUnreachable`` naming host:port.
+decoded by ``app.domain.metrology.ljx``) or a high-speed stream (the library calls back from its
+own thread; each profile keeps its header's trigger and encoder counts, which date it for the
+pose-synchronised sweep, and its callback's host arrival time, which does not). Every nonzero
+return code becomes a ``DeviceFault`` naming the function, the code's meaning and, for a
+controller-side refusal, the controller's own errors (``LJX8IF_GetError``); a failed open is a
+``DeviceUnreachable`` naming host:port.
 
 The library's declarations (structs, signatures, return codes, setting addresses) are in
 :mod:`app.cell.ljx_library`, with what must be checked against the vendor's headers.
@@ -69,15 +70,11 @@ from app.domain.metrology.ljx import (
 @dataclass(frozen=True, eq=False)
 class TimedLjxBatch(LjxBatch):
     """A high-speed batch with ``host_time_s`` ``(N,)``: each profile's callback arrival on
-    the host's monotonic clock (s); profiles of one callback share the stamp."""
+    the host's monotonic clock (s); profiles of one callback share the stamp. It tells how far
+    delivery lagged, never where a profile was taken: rows are dated by their trigger counts
+    and the encoder count's sync edge (app/cell/profiler.py)."""
 
     host_time_s: np.ndarray = field(default_factory=lambda: np.zeros(0))
-
-    def first_trigger_s(self, frequency_hz: float) -> float:
-        """Host time of the first profile's trigger, bounded by every callback: a profile
-        arrives after it was taken, so t0 <= arrival - (trigger - first trigger) / f."""
-        ticks = (self.trigger_count.astype(np.int64) - int(self.trigger_count[0])) / frequency_hz
-        return float(np.min(self.host_time_s - ticks))
 
 
 @dataclass(frozen=True)

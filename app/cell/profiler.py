@@ -13,15 +13,28 @@ sweeps v: the TCP is at `M + a (v - v_c) + b (u_h - u_offset - u_c)`, at the sta
 height and orientation. A sweep that leaves the station (start to end) is refused before
 anything moves. Profile column j is at u = u_h + X_j; only the columns over [u0, u1] are kept.
 
-One sweep: approach its start at the arm's own speed, start the profiler's high-speed stream
-and a thread logging the arm's pose (`PoseLog`: host monotonic clock, the clock the profiler
-callbacks are stamped with; cleaned of stamp noise when it ends), move to the sweep's end at
-the plan's v_s, stop both. The profiler streams from before the arm starts until after it
-stops, so only the profiles whose logged v lies inside the patch are kept: the map's commanded
-grid starts at `patch_v_mm[0]`, and its `row_time_s` and the pose log let the measurement place
-each kept row at its true v (`sweep.synchronize_sweep`). A two-direction plan sweeps back the
-same way. Faults from the arm or the profiler propagate (the worker records ActionFailed); the
-stream and the pose log are stopped first.
+One sweep, dated by the devices' own clocks, never by when data reaches the host:
+1. approach the sweep's start; arm the measurement arm's controller output `sync_output` to
+   switch on when the TCP comes within `sync_radius_mm` of the patch's leading edge
+   (`set_cgpio_digital_with_xyz`); that output is wired to the profiler's encoder input, so
+   the encoder count in each profile's header tells which profiles were taken after the arm
+   passed that point;
+2. start the arm's real-time pose log (port 30000: every sample stamped by the arm
+   controller's clock, `app/cell/xarm_realtime.py`) and the profiler's high-speed stream; move
+   to the sweep's end at the plan's v_s; stop both and switch the output off again;
+3. date the profiles on the arm's clock: the first profile whose encoder count changed was
+   triggered within one sampling period after the edge, so profile k is at
+   `t_edge + (trigger_k - trigger_edge + 1/2) / f`, where t_edge is when the (cleaned, steady)
+   pose log passed the point the output fired at, plus the calibrated `sync_lag_s`. The
+   half-period is the edge's unknown phase: at most half a row pitch in v either way.
+
+Only the profiles whose v lies inside the patch are kept: the map's commanded grid starts at
+`patch_v_mm[0]`, and its `row_time_s` and the pose log let the measurement place each kept row
+at its true v (`sweep.synchronize_sweep`). A two-direction plan sweeps back the same way. A
+stream whose encoder count never changes (the sync edge did not arrive: wiring, or the encoder
+input not counting) or changes more than once is a DeviceFault naming it. Faults from the arm
+or the profiler propagate (the worker records ActionFailed); the stream and the log are
+stopped first.
 """
 
 from __future__ import annotations
@@ -35,9 +48,9 @@ from typing import Any
 import numpy as np
 
 from app.cell.config import CellConfig, Pose
-from app.cell.devices import Arm, DeviceFault
+from app.cell.devices import DeviceFault, SweepArm
 from app.cell.ljx import LjxProfiler, TimedLjxBatch
-from app.cell.pose_log import PoseLog
+from app.cell.pose_log import CleanedLog, clean_pose_log
 from app.domain.acquisition import AcquisitionPlan
 from app.domain.episode import events as ev
 from app.domain.episode.measurement import plan_from_dict
@@ -57,21 +70,19 @@ def cross_axis(axis: np.ndarray) -> np.ndarray:
 class CellProfiler:
     """The measurement arm and the LJ-X8000 behind the SCAN command."""
 
-    def __init__(self, cfg: CellConfig, arm: Arm, ljx: LjxProfiler, blobs: BlobStore, *,
+    def __init__(self, cfg: CellConfig, arm: SweepArm, ljx: LjxProfiler, blobs: BlobStore, *,
                  face_centre: Callable[[str, str], tuple[float, float]],
                  z_offset_mm: float = 0.0, u_offset_mm: float = 0.0,
-                 pose_log_hz: float = 100.0, pose_smoothing_s: float = 0.04) -> None:
+                 pose_smoothing_s: float = 0.04) -> None:
         """`face_centre(specification, region)` is the region's centre (u_c, v_c) in its frame
         (the catalogue's region extent, in production); `z_offset_mm`: the calibrated
         region-frame w of the head's Z = 0; `u_offset_mm`: the head's X = 0 from the TCP along
-        +u; `pose_log_hz` / `pose_smoothing_s`: how often the arm's pose is read during a
-        sweep, and the window its log is smoothed over (app/cell/pose_log.py)."""
-        if pose_log_hz <= 0:
-            raise ValueError("the pose log rate must be positive")
+        +u; `pose_smoothing_s`: the window the arm's pose log is smoothed over
+        (app/cell/pose_log.py). The sweep synchronisation comes from `cfg.poses.scan`."""
         self.cfg, self.arm, self.ljx, self.blobs = cfg, arm, ljx, blobs
         self.face_centre = face_centre
         self.z_offset_mm, self.u_offset_mm = z_offset_mm, u_offset_mm
-        self.pose_log_hz, self.pose_smoothing_s = pose_log_hz, pose_smoothing_s
+        self.pose_smoothing_s = pose_smoothing_s
         station = cfg.poses.scan
         self.axis = np.array(AXES[station.sweep_axis])
         self.cross = cross_axis(self.axis)
@@ -154,18 +165,20 @@ class CellProfiler:
         ends = (v0 - plan.lead_mm, v1 + plan.lead_mm)
         first, last = (ends if direction == 1 else ends[::-1])
         start, end = self.pose_at(first, plan, centre), self.pose_at(last, plan, centre)
+        station = self.cfg.poses.scan
+        io = station.sync_output
+        sync_v = v0 if direction == 1 else v1          # the patch's leading edge
         self.arm.move_to(start)
-        log = PoseLog(self.arm, lambda pose: self.v_of(pose, centre), self.pose_log_hz,
-                      self.pose_smoothing_s).start()
+        self.arm.set_output(io, 0)
+        self.arm.output_at(io, 1, self.pose_at(sync_v, plan, centre), station.sync_radius_mm)
+        log = self.arm.pose_log().start()
         streaming, logging = False, True
         try:
             self.ljx.start_high_speed()
             streaming = True
             self.arm.move_to(end, speed_mm_s=plan.v_s_mm_s)
-            # the log ends with the motion: the stream may take a while to hand over the
-            # profiles it measured, and a log with a long still tail fits the motion worse
             logging = False
-            times, vs = log.stop(self._steady(plan, ends))
+            times, poses = log.stop()
             streaming = False
             batch = self.ljx.stop_high_speed()
         finally:
@@ -174,27 +187,61 @@ class CellProfiler:
                     self.ljx.stop_high_speed()
             if logging:
                 with suppress(Exception):     # likewise: the motion's fault is reported
-                    log.stop()
-        kept = self._over_patch(batch, times, vs, plan, direction)
-        t0 = batch.first_trigger_s(plan.f_s_hz)
+                    log.stop(await_settled=False)
+            with suppress(DeviceFault):
+                self.arm.set_output(io, 0)
+        vs = np.array([self.v_of(pose, centre) for pose in poses])
+        cleaned = clean_pose_log(times, vs, self.pose_smoothing_s, self._steady(plan, ends))
+        # the TCP enters the output's radius this far before the point it was armed at
+        edge_v = sync_v - direction * station.sync_radius_mm
+        row_t, k_edge, t_edge = self._row_times(batch, plan, cleaned, edge_v, direction)
+        kept = self._over_patch(row_t, cleaned, plan, direction)
         tc = batch.trigger_count.astype(np.int64)
         u_head = self.head_u(plan)
         sub = _columns(_rows(batch, kept), u_head, plan.patch_u_mm, self.ljx.name)
-        first_trigger = t0 + (int(tc[kept.start]) - int(tc[0])) / plan.f_s_hz
         hm = ljx_height_map(sub, pitch_v_mm=plan.pitch_v_mm, origin_v_mm=v0,
                             z_center_mm=plan.window.center_mm, z_range_mm=plan.window.range_mm,
                             region_id=region, calibration_id=self.cfg.cell_id,
                             direction=direction, z_offset_mm=self.z_offset_mm,
                             u_offset_mm=u_head, trigger_hz=plan.f_s_hz,
-                            first_trigger_s=first_trigger)
-        hm = replace(hm, pose_time_s=times, pose_v_mm=vs)
+                            first_trigger_s=float(row_t[kept.start]))
+        hm = replace(hm, pose_time_s=cleaned.times, pose_v_mm=cleaned.v)
         info = {"direction": direction, "start": start.model_dump(), "end": end.model_dump(),
                 "head_u_mm": u_head, "columns_kept": int(sub.height_raw.shape[1]),
                 "v_s_mm_s": plan.v_s_mm_s, "profiles_received": int(len(tc)),
                 "profiles_kept": kept.stop - kept.start,
                 "first_trigger_count": int(tc[kept.start]), "pose_samples": int(len(times)),
-                "pose_samples_dropped": log.dropped, "pose_samples_trimmed": log.trimmed}
+                "pose_samples_trimmed": cleaned.trimmed,
+                "sync": {"output": io, "v_mm": edge_v, "trigger_count": int(tc[k_edge]),
+                         "arm_time_s": t_edge, "lag_s": station.sync_lag_s}}
         return hm, info
+
+    def _row_times(self, batch: TimedLjxBatch, plan: AcquisitionPlan, log: CleanedLog,
+                   edge_v: float, direction: int) -> tuple[np.ndarray, int, float]:
+        """Each profile's trigger instant on the arm's clock ((N,) s), the index of the first
+        profile after the sync edge, and the edge's arm time (see the module docstring)."""
+        enc = batch.encoder_count.astype(np.int64)
+        changed = np.flatnonzero(enc != enc[0])
+        io = self.cfg.poses.scan.sync_output
+        if len(changed) == 0:
+            raise DeviceFault(self.ljx.name, f"the encoder count stayed {int(enc[0])} through "
+                                             f"all {len(enc)} profiles: the sync edge of the "
+                                             f"measurement arm's output {io} never reached the "
+                                             "profiler's encoder input (its wiring, or the "
+                                             "encoder input setting)")
+        k = int(changed[0])
+        if np.any(enc[k:] != enc[k]):
+            values = sorted({int(e) for e in enc})
+            raise DeviceFault(self.ljx.name, f"the encoder count took {len(values)} values "
+                                             f"({values[:5]}) during one sweep; one sync edge "
+                                             "was expected")
+        t, v = log.times, log.v * direction
+        if len(t) < 2 or not v[0] <= edge_v * direction <= v[-1]:
+            raise DeviceFault(self.arm.name, f"the pose log's steady stretch does not reach the "
+                                             f"sync point v = {edge_v:g} mm")
+        t_edge = float(np.interp(edge_v * direction, v, t)) + self.cfg.poses.scan.sync_lag_s
+        ticks = batch.trigger_count.astype(np.int64) - int(batch.trigger_count[k])
+        return t_edge + (ticks + 0.5) / plan.f_s_hz, k, t_edge
 
     def _steady(self, plan: AcquisitionPlan, ends: tuple[float, float]) -> tuple[float, float]:
         """The stretch of v the sweep crosses at its commanded speed: its ends less the
@@ -205,15 +252,12 @@ class CellProfiler:
         margin = min(ramp, max(0.0, plan.lead_mm - 0.5))
         return ends[0] + margin, ends[1] - margin
 
-    def _over_patch(self, batch: TimedLjxBatch, times: np.ndarray, vs: np.ndarray,
-                    plan: AcquisitionPlan, direction: int) -> slice:
+    def _over_patch(self, row_t: np.ndarray, log: CleanedLog, plan: AcquisitionPlan,
+                    direction: int) -> slice:
         """The contiguous profiles taken while the logged v moved through the patch."""
-        t0 = batch.first_trigger_s(plan.f_s_hz)
-        ticks = batch.trigger_count.astype(np.int64) - int(batch.trigger_count[0])
-        row_t = t0 + ticks / plan.f_s_hz
-        row_v = np.interp(row_t, times, vs)
-        inside = ((row_t >= times[0]) & (row_t <= times[-1]) & (row_v >= plan.patch_v_mm[0])
-                  & (row_v <= plan.patch_v_mm[1]))
+        row_v = np.interp(row_t, log.times, log.v)
+        inside = ((row_t >= log.times[0]) & (row_t <= log.times[-1])
+                  & (row_v >= plan.patch_v_mm[0]) & (row_v <= plan.patch_v_mm[1]))
         moving = np.diff(row_v, prepend=np.nan) * direction > 0
         idx = np.flatnonzero(inside & moving)
         if len(idx) < 2:

@@ -23,7 +23,7 @@ from collections.abc import Callable, Mapping
 from typing import TYPE_CHECKING, Any
 
 from app.cell.config import ArmDevice, CameraDevice, CellConfig, Pose
-from app.cell.devices import Arm, Camera, DeviceUnreachable, Frame
+from app.cell.devices import Arm, Camera, DeviceUnreachable, Frame, PoseLog
 from app.workers.runner import Handler
 
 if TYPE_CHECKING:
@@ -75,6 +75,19 @@ class OnDemandArm:
     def grip(self, closed: bool) -> None:
         """See `Arm.grip`."""
         self._call(lambda arm: arm.grip(closed))
+
+    def pose_log(self) -> PoseLog:
+        """See `SweepArm.pose_log` (the session is opened first)."""
+        self._ready()
+        return self._arm.pose_log()
+
+    def output_at(self, io: int, value: int, pose: Pose, radius_mm: float) -> None:
+        """See `SweepArm.output_at`."""
+        self._call(lambda arm: self._arm.output_at(io, value, pose, radius_mm))
+
+    def set_output(self, io: int, value: int) -> None:
+        """See `SweepArm.set_output`."""
+        self._call(lambda arm: self._arm.set_output(io, value))
 
     def stop(self) -> None:
         """See `Arm.stop`."""
@@ -198,7 +211,6 @@ def cell_handlers(role: str, cell: CellConfig, container: Container, *,
                             face_centre=face_centre,
                             z_offset_mm=cell.poses.scan.z_offset_mm,
                             u_offset_mm=cell.poses.scan.u_offset_mm,
-                            pose_log_hz=cell.poses.scan.pose_log_hz,
                             pose_smoothing_s=cell.poses.scan.pose_smoothing_s).handlers()
     from app.workers.vlm import VlmModels
 

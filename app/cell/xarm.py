@@ -46,6 +46,7 @@ from xarm.x3.code import APIState
 
 from app.cell.config import ArmDevice, Pose
 from app.cell.devices import DeviceFault, DeviceReport, DeviceUnreachable, WorkspaceViolation
+from app.cell.xarm_realtime import RealtimeLog
 
 _CONNECT_LOCK = threading.Lock()
 
@@ -242,6 +243,25 @@ class XArm:
         if code != 0:
             raise self._fault("get_position failed", code)
         return Pose(x=p[0], y=p[1], z=p[2], roll=p[3], pitch=p[4], yaw=p[5])
+
+    def pose_log(self) -> RealtimeLog:
+        """A pose log from the controller's real-time report (port 30000, firmware 2.1.0 or
+        later), stamped by the controller's clock."""
+        return RealtimeLog(self.name, self.cfg.host, connect_timeout_s=self.cfg.connect_timeout_s)
+
+    def output_at(self, io: int, value: int, pose: Pose, radius_mm: float) -> None:
+        """Arm controller output `io` (0-7 CO, 8-15 DO) to switch to `value` when the TCP
+        comes within `radius_mm` of `pose`'s position (`set_cgpio_digital_with_xyz`)."""
+        code = self._require().set_cgpio_digital_with_xyz(io, int(value),
+                                                          [pose.x, pose.y, pose.z], radius_mm)
+        if code != 0:
+            raise self._fault(f"arming output {io} at {_fmt(pose)} failed", code)
+
+    def set_output(self, io: int, value: int) -> None:
+        """Set controller output `io` to `value` (`set_cgpio_digital`, in the motion queue)."""
+        code = self._require().set_cgpio_digital(io, int(value))
+        if code != 0:
+            raise self._fault(f"setting output {io} to {value} failed", code)
 
     def grip(self, closed: bool) -> None:
         """Close (0 mm) or open (84 mm) the Gripper G2 and wait until it stops."""

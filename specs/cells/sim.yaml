@@ -27,6 +27,7 @@ poses:
     start: {x: 400, y: -120, z: 400}
     end: {x: 400, y: 120, z: 400}
     sweep_axis: y
+    sync_output: 0        # CO0, wired to the profiler's encoder input (README: A real cell)
   bins:
     pass: {x: 250, y: 300, z: 200}
     no_pass: {x: 250, y: -300, z: 200}

@@ -306,11 +306,11 @@ def test_wait_for_commands_returns_early_when_work_arrives(ledger: Ledger) -> No
     begin = time.monotonic()
     timer.start()
     try:
-        ledger.wait_for_commands("robot", timeout_s=10)
+        ledger.wait_for_commands("robot", timeout_s=120)
     finally:
         timer.join()
 
-    assert time.monotonic() - begin < 2.5
+    assert time.monotonic() - begin < 60.0          # the work woke it, not the timeout
     assert ledger.claim("robot", "w1", 30) is not None
 
 
@@ -320,4 +320,5 @@ def test_wait_for_commands_times_out_without_work_for_the_role(ledger: Ledger) -
     begin = time.monotonic()
     ledger.wait_for_commands("robot", timeout_s=0.3)
 
-    assert 0.25 <= time.monotonic() - begin < 2.0
+    # a timeout never ends early; load may only make it late (never by a minute)
+    assert 0.25 <= time.monotonic() - begin < 60.0

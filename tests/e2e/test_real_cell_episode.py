@@ -215,5 +215,9 @@ def test_an_episode_on_protocol_fakes_reaches_the_simulated_cells_verdict(
     assert cell.scene.profiles_rendered > 1000
     # the profiler worker placed every row it kept where the scene rendered it
     errors = row_placement_errors_um(cell, tmp_path / "service", url, events)
-    assert float(np.percentile(np.abs(errors), 99)) < 60.0, np.percentile(errors, [1, 50, 99])
+    # one sync edge dates every row on the arm's clock: off by at most its phase, half a row
+    # pitch (12.5 µm at the 25 µm pitch), whatever the host's load
+    spread = np.percentile(errors, [0, 1, 50, 99, 100])
+    print(f"row placement error µm (min, p1, p50, p99, max): {np.round(spread, 1)}")
+    assert float(np.percentile(np.abs(errors), 99)) < 30.0, spread
     assert {"look_top", "look_left", "look_front"} & set(cell.wrist.seen)

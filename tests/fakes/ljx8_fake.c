@@ -26,16 +26,15 @@
  *       - R/4       if P/8 <= j < P/4 and (i / 16) odd      a hole, every other 16 rows
  *   column 3 + (i % 4) holds special value 0x80000000 + (i % 4): alarm, invalid, dead zone,
  *   not processed in turn; luminance = (i + j) % 1024.
- * Trigger count of row i is i + 1; encoder count is 1000 + 4 i (per acquisition: a batch or
- * a high-speed session).
+ * Trigger count of row i is i + 1; encoder count is 1000 + 4 i, or the scene's (per
+ * acquisition: a batch or a high-speed session).
  *
  * Timing, CLOCK_MONOTONIC (the clock of Python's time.monotonic) at the sampling frequency f:
  * a batch's row i is triggered at StartMeasure + (i + 1) / f and readable from then on. A
  * high-speed session with K profiles per callback triggers row i at S + K / f + i / f (S: the
  * start of its thread) and calls back with rows nK..nK+K-1 at the instant of the last one's
- * trigger; so a host that stamps each callback on arrival and takes
- * min(arrival - (trigger count - first) / f), as app/cell/ljx.py does, recovers the first
- * trigger to within the callback latency. StopHighSpeedDataCommunication still sends every
+ * trigger (later, once a scene has answered for them); the host dates rows by their trigger
+ * and encoder counts, not by when they arrive. StopHighSpeedDataCommunication still sends every
  * group whose last profile was triggered before it was called (late, if a slow scene held it
  * up), as a controller sends what it measured, and then stops.
  *
@@ -45,11 +44,15 @@
  *   "LJXS", uint32 K, uint32 P, int32 X start, int32 X pitch, int32 Z centre, int32 Z range,
  *   K float64 trigger times (CLOCK_MONOTONIC s)
  * (X and Z in 0.01 um: the profile info's X, the Z window held now, the range as a length),
- * and reads back K * P int32 height words, profile-major: heights in 0.01 um of device Z, or
- * the special values 0x80000000..0x80000003 the formula uses. Luminance stays the formula's.
- * The high-speed thread keeps one request in flight: it asks for group n + 1 as it delivers
- * group n (for group 0 when it starts), so the scene has a group period to answer and is
- * asked about instants up to one group period ahead (two for group 0). An unreachable,
+ * and reads back K int32 encoder counts (what the encoder input had counted at each trigger:
+ * the profile header's lEncoderCount) followed by K * P int32 height words, profile-major:
+ * heights in 0.01 um of device Z, or the special values 0x80000000..0x80000003 the formula
+ * uses. Luminance stays the formula's.
+ * The high-speed thread asks for each group once its last trigger instant has passed (a
+ * controller measures the present, never the future: a scene answering from a motion model
+ * must not be asked about an instant before the motion that reaches it is known) and
+ * delivers the group when the answer arrives, so a slow scene delays delivery only. An
+ * unreachable,
  * closed, malformed or silent (SCENE_TIMEOUT_MS) scene is a lost link: the high-speed thread
  * sends notification 0x1 and stops; GetBatchProfile returns 0x1003 (receive failed).
  *
@@ -287,13 +290,17 @@ static void z_window(Device *d, int32_t *center, int32_t *range) {
     *center = setting_value(d, CAT_PROFILE, ITEM_Z_CENTER, 0);
 }
 
-/* profile of row i: `heights` (P words from the scene) or, if NULL, the formula's */
-static void write_profile(Device *d, DWORD i, const int32_t *heights, BYTE *out) {
+/* profile of row i: `heights` (P words from the scene) and `encoder` (its encoder count, from
+   the scene) or, if NULL, the formula's */
+static void write_profile(Device *d, DWORD i, const int32_t *heights, const int32_t *encoder,
+                          BYTE *out) {
     DWORD p = points();
     int lum = luminance();
     int32_t range, zc;
     z_window(d, &zc, &range);
-    LJX8IF_PROFILE_HEADER h = {0, i + 1, (LONG)(1000 + 4 * (int64_t)i), {0, 0, 0}};
+    LJX8IF_PROFILE_HEADER h = {0, i + 1,
+                               encoder ? (LONG)*encoder : (LONG)(1000 + 4 * (int64_t)i),
+                               {0, 0, 0}};
     memcpy(out, &h, sizeof h);
     int32_t *words = (int32_t *)(out + sizeof h);
     for (DWORD j = 0; j < p; j++) {
@@ -645,7 +652,7 @@ LONG LJX8IF_GetBatchProfile(LONG lDeviceId, LJX8IF_GET_BATCH_PROFILE_REQUEST *pR
     fill_info(pProfileInfo);
     DWORD p = points();
     const char *scene = scene_endpoint();
-    int32_t *heights = scene && count ? malloc(4u * p * count) : NULL;
+    int32_t *heights = scene && count ? malloc(4u * (p + 1) * count) : NULL;
     if (scene && count) {
         double *times = malloc(8u * count);
         double start = (double)d->batch_start.tv_sec + d->batch_start.tv_nsec * 1e-9;
@@ -653,7 +660,7 @@ LONG LJX8IF_GetBatchProfile(LONG lDeviceId, LJX8IF_GET_BATCH_PROFILE_REQUEST *pR
                    scene_ask(d, scene, count,
                              trigger_times(times, pReq->dwGetProfileNo + 1, count, start,
                                            sampling_hz(d))) != 0 ||
-                   scene_answer(d, heights, (size_t)p * count) != 0;
+                   scene_answer(d, heights, (size_t)(p + 1) * count) != 0;
         free(times);
         if (lost) {
             free(heights);
@@ -661,8 +668,9 @@ LONG LJX8IF_GetBatchProfile(LONG lDeviceId, LJX8IF_GET_BATCH_PROFILE_REQUEST *pR
         }
     }
     for (DWORD k = 0; k < count; k++)
-        write_profile(d, pReq->dwGetProfileNo + k, heights ? heights + (size_t)k * p : NULL,
-                      (BYTE *)pdwBatchData + k * profile_bytes());
+        write_profile(d, pReq->dwGetProfileNo + k,
+                      heights ? heights + count + (size_t)k * p : NULL,
+                      heights ? heights + k : NULL, (BYTE *)pdwBatchData + k * profile_bytes());
     free(heights);
     return RC_OK;
 }
@@ -680,29 +688,30 @@ static void *high_speed_thread(void *arg) {
     long interrupt_after = env_long("FAKE_LJX_HS_INTERRUPT_AFTER", -1);
     const char *scene = scene_endpoint();
     BYTE *buffer = malloc(size * group);
-    int32_t *heights = scene ? malloc(4u * p * group) : NULL;
+    int32_t *heights = scene ? malloc(4u * (p + 1) * group) : NULL;
     double *times = scene ? malloc(8u * group) : NULL;
     int lost = !buffer || (scene && (!heights || !times));
-    if (!lost && scene)
-        lost = scene_ask(d, scene, group, trigger_times(times, 0, group, first, f)) != 0;
     for (long sent = 0; !lost; sent++) {
         DWORD row = (DWORD)sent * group;
-        if (scene && (lost = scene_answer(d, heights, (size_t)p * group) != 0)) break;
-        for (DWORD k = 0; k < group; k++) /* ready before the instant it is due */
-            write_profile(d, row + k, heights ? heights + (size_t)k * p : NULL, buffer + k * size);
         double last = first + (double)(row + group - 1) / f;
         /* a group measured before the stop request is still sent, late if its rendering was */
         if (d->hs_stop && last > d->hs_stop_at) break;
+        /* measured at its triggers: the scene is asked once they have passed, never ahead */
         sleep_until(last);
         if (d->hs_stop && last > d->hs_stop_at) break;
+        if (scene) {
+            lost = scene_ask(d, scene, group, trigger_times(times, row, group, first, f)) != 0;
+            if (!lost) lost = scene_answer(d, heights, (size_t)(p + 1) * group) != 0;
+            if (lost) break;
+        }
+        for (DWORD k = 0; k < group; k++)
+            write_profile(d, row + k, heights ? heights + group + (size_t)k * p : NULL,
+                          heights ? heights + k : NULL, buffer + k * size);
         if (sent == interrupt_after) {
             lost = 1;
             break;
         }
         d->callback(buffer, (DWORD)size, group, 0, d->hs_user);
-        if (scene)
-            lost = scene_ask(d, scene, group,
-                             trigger_times(times, row + group, group, first, f)) != 0;
     }
     if (lost) d->callback(buffer, (DWORD)size, 0, 0x1, d->hs_user);
     free(buffer);

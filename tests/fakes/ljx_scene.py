@@ -18,16 +18,18 @@ int32 Z range      the window's range as a length, 0.01 µm (850000 for 8.5 mm)
 K float64          each profile's trigger time, CLOCK_MONOTONIC s (Python's ``time.monotonic``)
 =================  ===========================================================================
 
-and its answer is K * P int32 words, profile-major: heights in 0.01 µm of device Z, or the
-controller's special values 0x80000000 alarm, 0x80000001 invalid, 0x80000002 dead zone,
-0x80000003 not processed. The trigger times are the ones ``app.cell.ljx`` will attribute to
-the profiles (the fake delivers a high-speed group at its last trigger, see the C file). The
-high-speed thread asks one group period ahead of a group's last trigger (two for the first
-group), so a scene answering from a motion model is asked about instants a few ms in the future:
-right for a commanded trajectory, wrong only for a motion commanded within that lead. A scene
-that raises, or answers the wrong shape or dtype, is logged and its connection closed; the fake
-then reports a lost link (notification 0x1, or 0x1003 from GetBatchProfile), as it does when
-the server is unreachable or stops.
+and its answer is K int32 encoder counts (what the controller's encoder input had counted at
+each trigger: the profile header's ``lEncoderCount``), then K * P int32 words, profile-major:
+heights in 0.01 µm of device Z, or the controller's special values 0x80000000 alarm,
+0x80000001 invalid, 0x80000002 dead zone, 0x80000003 not processed. The trigger times are the
+controller's sampling instants (the fake delivers a high-speed group at its last trigger, see
+the C file); the profiler worker dates rows from trigger counts and the encoder edge, never from
+when a group arrives. The high-speed thread asks one group period ahead of a group's last
+trigger (two for the first group), so a scene answering from a motion model is asked about
+instants a few ms in the future: right for a commanded trajectory, wrong only for a motion
+commanded within that lead. A scene that raises, or answers the wrong shape or dtype, is logged
+and its connection closed; the fake then reports a lost link (notification 0x1, or 0x1003 from
+GetBatchProfile), as it does when the server is unreachable or stops.
 """
 
 from __future__ import annotations
@@ -53,7 +55,11 @@ _HEIGHTS = (-0x7FFFFFFC, 0x7FFFFFFF)   # the int32 words that are heights, not s
 
 
 class LjxScene(Protocol):
-    """What the head sees: raw words for profiles triggered at given instants."""
+    """What the head sees, and what the encoder input counts, at given trigger instants."""
+
+    def encoder_counts(self, times_s: np.ndarray) -> np.ndarray:
+        """``(K,)`` int32: the encoder input's count at each trigger time ``(K,)``."""
+        ...
 
     def profiles(self, times_s: np.ndarray, x_mm: np.ndarray, z_center_mm: float,
                  z_range_mm: float) -> np.ndarray:
@@ -158,13 +164,17 @@ class LjxSceneServer:
                 with self._lock:
                     self._requests += 1
                 x_mm = (x_start + x_pitch * np.arange(p, dtype=np.float64)) * UNIT_MM
-                words = np.asarray(self.scene.profiles(
-                    np.frombuffer(times, dtype="<f8").copy(), x_mm, z_center * UNIT_MM,
-                    z_range * UNIT_MM))
+                at = np.frombuffer(times, dtype="<f8").copy()
+                words = np.asarray(self.scene.profiles(at, x_mm, z_center * UNIT_MM,
+                                                       z_range * UNIT_MM))
+                counts = np.asarray(self.scene.encoder_counts(at))
                 if words.shape != (k, p) or words.dtype != np.int32:
                     raise ValueError(f"the scene answered {words.dtype} {words.shape}, "
                                      f"not int32 ({k}, {p})")
-                conn.sendall(words.astype("<i4").tobytes())
+                if counts.shape != (k,) or counts.dtype != np.int32:
+                    raise ValueError(f"the scene's encoder counts are {counts.dtype} "
+                                     f"{counts.shape}, not int32 ({k},)")
+                conn.sendall(counts.astype("<i4").tobytes() + words.astype("<i4").tobytes())
         except OSError:                   # the fake closed the link, or stop() dropped it
             pass
         except Exception:

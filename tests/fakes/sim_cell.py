@@ -169,6 +169,8 @@ class SimProfilerScene:
     gives v (along the sweep axis) and the head's u (across it); column j is at u + X_j. The
     sweep direction is the sign of the arm's motion along v at t. Heights come from the
     simulated profiler's ray model with its noise and dropouts, drawn from the part's seed.
+    The encoder input counts the rising edges of the measurement arm's `sync_output`, as the
+    cell's wiring has it (app/cell/profiler.py).
     """
 
     def __init__(self, world: SimWorld, serial: str, cfg: CellConfig, arm: FakeXArm,
@@ -180,14 +182,14 @@ class SimProfilerScene:
         self.mid = 0.5 * (np.array([station.start.x, station.start.y])
                           + np.array([station.end.x, station.end.y]))
         self.z_offset_mm, self.u_offset_mm = station.z_offset_mm, station.u_offset_mm
+        self.sync_output = station.sync_output
         self.groups = 0
         self.profiles_rendered = 0
         self._faces: dict[str, object] = {}
         self.rendered: list[tuple[float, float]] = []   # (trigger time s, true v mm) per profile
         self._lock = threading.Lock()
-        # The ray model costs ~0.1 ms a profile: rendered in a process of its own, it cannot
-        # hold up (through the interpreter lock) the fake arms' replies in this one, whose
-        # latency the profiler worker's pose log measures.
+        # The ray model costs ~0.1 ms a profile: rendered in a process of its own, it leaves
+        # the interpreter of this one to the fake arms.
         self._renderer = ProcessPoolExecutor(max_workers=1,
                                              mp_context=multiprocessing.get_context("spawn"))
 
@@ -222,6 +224,11 @@ class SimProfilerScene:
         dv = float(np.dot(now - before, self.axis))
         return u_head, v, -1 if dv < 0 else 1
 
+    def encoder_counts(self, times_s: np.ndarray) -> np.ndarray:
+        """(K,) int32: the sync output's rising edges before each trigger time."""
+        return np.array([self.arm.rising_edges_before(self.sync_output, float(t))
+                         for t in times_s], dtype=np.int32)
+
     def profiles(self, times_s: np.ndarray, x_mm: np.ndarray, z_center_mm: float,
                  z_range_mm: float) -> np.ndarray:
         """(K, P) raw words for the profiles triggered at `times_s`."""
@@ -241,8 +248,7 @@ class SimProfilerScene:
                           np.array([True]), self.z_offset_mm)[0]
         out[:] = table
         # so do rows beyond the face's ends: a sweep's run-up and run-out are answered at
-        # once, which keeps the stream's first callbacks on time (the profiler worker dates
-        # every profile from the earliest-arriving one)
+        # once
         lo, hi = -TABLE_REACH_MM, face.size_v_mm + TABLE_REACH_MM
         on_face = [lo <= v <= hi for _, v, _ in where]
         keys = sorted({(round(u, 6), d) for (u, _, d), on in zip(where, on_face, strict=True)

@@ -15,6 +15,22 @@ behind the RS485 agent register 124, as on the real tool flange.
 Report ports 30001 (normal, 145 bytes) and 30002 (rich, 245 bytes): a frame is a u32 length
 followed by state | mode << 4, the command count, joint angles, TCP pose, torques, motor
 brake/enable bits, error and warning codes, and so on, as `Base._handle_report_data` parses it.
+Port 30000 (firmware 2.1.0 and later): the real-time report, 804 bytes at 200 Hz, laid out as
+UFactory's "Data Description of TCP port" table has it (u32 length, u64 controller timestamp in
+µs, both big-endian; state | mode << 4 at byte 12; the actual TCP pose in mm and rad,
+little-endian fp32, at bytes 472..496; the controller's digital outputs, big-endian, at 786).
+Frame n of a connection is the controller's state at `t_c + n / 200` on the fake's clock (t_c:
+when the connection was accepted), stamped with that instant, however late the thread that
+writes it runs: a real-time controller samples on its own clock, and a busy host only delays
+delivery.
+
+Position-triggered outputs (register 144, `set_cgpio_digital_with_xyz`): the output switches
+the instant the TCP first comes within the tolerance radius of the point, computed from the
+motion model rather than noticed by a thread; `output_edges(io)` lists when each output
+changed. Register 134 (`set_cgpio_digital`) sets outputs at once.
+
+Time comes from `clock` (default `time.monotonic`); every instant the fake models (a motion's
+start, a pose answered, a report frame's stamp, an output edge) is on it.
 
 The kinematic model is a straight line at the commanded speed v and acceleration a (the
 trapezoidal profile a controller plans): a move of d mm takes (d / v + v / a) * time_factor
@@ -44,13 +60,14 @@ log = logging.getLogger(__name__)
 
 COMMAND_PORT = 502
 REPORT_PORTS = {30001: "normal", 30002: "rich"}
+REALTIME_PORT, REALTIME_HZ, REALTIME_SIZE = 30000, 200.0, 804
 
 # registers (xarm.core.config.x_config.XCONF.UxbusReg)
 REGISTERS = {
     1: "GET_VERSION", 2: "GET_ROBOT_SN", 11: "MOTION_EN", 12: "SET_STATE", 13: "GET_STATE",
     14: "GET_CMDNUM", 15: "GET_ERROR", 16: "CLEAN_ERR", 17: "CLEAN_WAR", 19: "SET_MODE",
     21: "MOVE_LINE", 41: "GET_TCP_POSE", 42: "GET_JOINT_POS", 124: "RS485_RTU",
-    127: "TGPIO_W16B", 128: "TGPIO_R16B",
+    127: "TGPIO_W16B", 128: "TGPIO_R16B", 134: "CGPIO_SET_DIGIT", 144: "POSITION_CGPIO_SET",
 }
 MOTION_REGISTERS = {21}
 BAUDRATES = (4800, 9600, 19200, 38400, 57600, 115200, 230400, 460800, 921600, 1000000, 1500000,
@@ -60,13 +77,13 @@ GRIPPER_SLAVE_ID = 8
 
 
 def free_loopback_host() -> str:
-    """A 127/8 address on which the controller's fixed ports (502, 30001, 30002) are all free."""
+    """A 127/8 address on which the controller's fixed ports (502, 30000-30002) are all free."""
     rng = random.Random()
     for _ in range(200):
         host = f"127.{rng.randint(1, 254)}.{rng.randint(0, 255)}.{rng.randint(1, 254)}"
         probes: list[socket.socket] = []
         try:
-            for port in (COMMAND_PORT, *REPORT_PORTS):
+            for port in (COMMAND_PORT, REALTIME_PORT, *REPORT_PORTS):
                 s = socket.socket()
                 probes.append(s)
                 s.bind((host, port))
@@ -76,7 +93,7 @@ def free_loopback_host() -> str:
         finally:
             for s in probes:
                 s.close()
-    raise RuntimeError("no free 127/8 address with ports 502, 30001 and 30002 available")
+    raise RuntimeError("no free 127/8 address with ports 502 and 30000-30002 available")
 
 
 def g2_pulse(mm: float) -> int:
@@ -115,6 +132,54 @@ class _Motion:
             covered = (total - r) - 0.5 * left * left / r
         return min(1.0, covered / (total - r))
 
+    def time_at(self, fraction: float) -> float:
+        """The instant the path fraction `fraction` (0..1) is reached: `fraction`'s inverse."""
+        f = min(max(fraction, 0.0), 1.0)
+        r, total = self.ramp, self.duration
+        if total <= 0:
+            return self.t0
+        if r <= 0:
+            return self.t0 + f * total
+        covered = f * (total - r)
+        if covered <= 0.5 * r:
+            x = math.sqrt(2.0 * r * covered)
+        elif covered <= total - 1.5 * r:
+            x = covered - 0.5 * r + r
+        else:
+            x = total - math.sqrt(max(0.0, 2.0 * r * ((total - r) - covered)))
+        return self.t0 + x
+
+
+@dataclass
+class _PositionTrigger:
+    """An output armed to switch when the TCP comes within `radius` mm of `xyz`."""
+
+    io: int
+    value: int
+    xyz: tuple[float, float, float]
+    radius: float
+
+
+def _entry_fraction(start: list[float], target: list[float], trigger: _PositionTrigger,
+                    after: float) -> float | None:
+    """The first path fraction >= `after` at which the straight move start -> target comes
+    within the trigger's radius of its point, or None if it never does."""
+    d = [b - a for a, b in zip(start[:3], target[:3], strict=True)]
+    w = [a - c for a, c in zip(start[:3], trigger.xyz, strict=True)]
+    a = sum(x * x for x in d)
+    b = 2.0 * sum(x * y for x, y in zip(d, w, strict=True))
+    c = sum(x * x for x in w) - trigger.radius ** 2
+    inside = lambda s: a * s * s + b * s + c <= 1e-12  # noqa: E731
+    if inside(after):
+        return after
+    if a <= 0:
+        return None
+    disc = b * b - 4 * a * c
+    if disc < 0:
+        return None
+    s = (-b - math.sqrt(disc)) / (2 * a)
+    return s if after <= s <= 1.0 else None
+
 
 @dataclass
 class Request:
@@ -123,7 +188,7 @@ class Request:
     register: int
     name: str
     params: bytes
-    at: float = field(default_factory=time.monotonic)
+    at: float = field(default=0.0)
 
 
 class FakeXArm:
@@ -131,8 +196,10 @@ class FakeXArm:
 
     def __init__(self, host: str | None = None, *, time_factor: float = 0.05,
                  report_hz: float = 20.0, version: str = "v1.12.10",
-                 pose: tuple[float, ...] = (300.0, 0.0, 400.0, 180.0, 0.0, 0.0)) -> None:
+                 pose: tuple[float, ...] = (300.0, 0.0, 400.0, 180.0, 0.0, 0.0),
+                 clock: Callable[[], float] = time.monotonic) -> None:
         self.host = host or free_loopback_host()
+        self.clock = clock
         self.time_factor, self.report_period = time_factor, 1.0 / report_hz
         self.version = f"6,6,XI1304,AC1303,{version}"
         self.sn = "XI1304"
@@ -150,6 +217,10 @@ class FakeXArm:
         self._initial = list(self._pose)
         self._fail_next: tuple[int, float] | None = None
         self._gripper = {"pos": g2_pulse(84), "target": g2_pulse(84), "t0": 0.0, "err": 0}
+        self._outputs = 0                                   # CO0-7, DO0-7 as bits 0-15
+        self._edges: list[tuple[float, int, int]] = []      # (instant, io, value)
+        self._armed: list[_PositionTrigger] = []
+        self._scheduled: list[tuple[float, _PositionTrigger]] = []
         self._baud_index = BAUDRATES.index(2000000)
         self._listeners: list[socket.socket] = []
         self._clients: list[socket.socket] = []
@@ -164,6 +235,7 @@ class FakeXArm:
         self._listen(COMMAND_PORT, self._serve_commands)
         for port, kind in REPORT_PORTS.items():
             self._listen(port, lambda c, k=kind: self._serve_reports(c, k))
+        self._listen(REALTIME_PORT, self._serve_realtime)
         return self
 
     def close(self) -> None:
@@ -204,9 +276,44 @@ class FakeXArm:
     def set_error(self, code: int) -> None:
         """Put the controller in error `code` now (state 4)."""
         with self._lock:
-            self._advance(time.monotonic())
+            self._advance(self.clock())
             self._halt()
             self._error, self._state = code, 4
+
+    def output_edges(self, io: int) -> list[tuple[float, int]]:
+        """When controller output `io` (0-7 CO, 8-15 DO) switched so far, and to what:
+        [(instant on the fake's clock, value)], in order; a scheduled edge counts once its
+        instant has passed."""
+        with self._lock:
+            now = self.clock()
+            self._advance(now)
+            return [(t, v) for t, i, v in sorted(self._edges) if i == io and t <= now]
+
+    def rising_edges_before(self, io: int, t: float) -> int:
+        """How many times output `io` went from 0 to 1 before instant `t` (the count an
+        encoder input wired to it holds then); edges scheduled by the motion model count even
+        if `t` is ahead of now."""
+        with self._lock:
+            level, count = 0, 0
+            for at, i, v in sorted(self._edges):
+                if i != io or at >= t:
+                    continue
+                if v and not level:
+                    count += 1
+                level = v
+            return count
+
+    def last_motion_end(self) -> float | None:
+        """When the latest motion ended (or will end, if still running), on the fake's clock;
+        None before any motion."""
+        with self._lock:
+            self._advance(self.clock())
+            if self._motion is not None:
+                return self._motion.t0 + self._motion.duration
+            if not self._history:
+                return None
+            m, reached = self._history[-1]
+            return m.time_at(reached)
 
     def names(self) -> list[str]:
         """Register names of every request received, in order."""
@@ -222,21 +329,21 @@ class FakeXArm:
     def pose(self) -> list[float]:
         """The TCP pose now: x, y, z in mm, roll, pitch, yaw in degrees."""
         with self._lock:
-            self._advance(time.monotonic())
+            self._advance(self.clock())
             return [*self._pose[:3], *(math.degrees(a) for a in self._pose[3:])]
 
     @property
     def state(self) -> int:
         """The controller state (1 moving, 2 ready, 3 paused, 4 stopped)."""
         with self._lock:
-            self._advance(time.monotonic())
+            self._advance(self.clock())
             return self._state
 
     @property
     def gripper_mm(self) -> float:
         """The G2 opening in mm."""
         with self._lock:
-            self._advance(time.monotonic())
+            self._advance(self.clock())
             pulse = self._gripper["pos"]
         return math.sin(math.radians(pulse / 18.28 - 8.33)) * 110 + 16
 
@@ -245,7 +352,7 @@ class FakeXArm:
         the fake keeps every motion, so a sensor model can ask where the arm was when it
         sampled."""
         with self._lock:
-            self._advance(time.monotonic())
+            self._advance(self.clock())
             pose = self._pose_at(t)
         return [*pose[:3], *(math.degrees(a) for a in pose[3:])]
 
@@ -270,6 +377,7 @@ class FakeXArm:
                 frac = m.fail_fraction
                 self._error, self._state, self._motion = m.fail_code, 4, None
                 self._history.append((m, frac))
+                self._unschedule(after=m.time_at(frac))
             elif frac >= 1.0:
                 self._state, self._motion = 2, None
                 self._history.append((m, 1.0))
@@ -279,12 +387,65 @@ class FakeXArm:
             g["pos"] = g["target"]
 
     def _halt(self) -> None:
-        """Stop the motion in progress where it is (after `_advance` to now)."""
+        """Stop the motion in progress where it is (after `_advance` to now); a position
+        trigger it had not reached yet stays armed for the next motion."""
         m = self._motion
         if m is not None:
-            reached = m.fraction(time.monotonic())
+            now = self.clock()
+            reached = m.fraction(now)
             self._history.append((m, reached))
             self._motion = None
+            self._unschedule(after=now)
+
+    def _unschedule(self, after: float) -> None:
+        """Take back the triggered edges scheduled after `after`, re-arming their triggers."""
+        for t, trigger in [x for x in self._scheduled if x[0] > after]:
+            self._scheduled.remove((t, trigger))
+            self._edges.remove((t, trigger.io, trigger.value))
+            self._armed.append(trigger)
+
+    def _schedule(self) -> None:
+        """Put each armed trigger the motion in progress reaches on the edge record, at the
+        instant the motion model reaches its radius (never before now)."""
+        m = self._motion
+        if m is None:
+            return
+        now = self.clock()
+        done = m.fraction(now)
+        for trigger in list(self._armed):
+            s = _entry_fraction(m.start, m.target, trigger, done)
+            if s is None or (m.fail_code and s > m.fail_fraction):
+                continue
+            at = max(now, m.time_at(s))
+            self._armed.remove(trigger)
+            self._scheduled.append((at, trigger))
+            self._edges.append((at, trigger.io, trigger.value))
+
+    def _output_bits(self, t: float) -> int:
+        """The 16 controller outputs at instant `t` (bit i: CO i, bit 8 + i: DO i)."""
+        bits = 0
+        for at, io, value in sorted(self._edges):
+            if at > t:
+                break
+            bits = (bits | (1 << io)) if value else (bits & ~(1 << io))
+        return bits
+
+    def _set_outputs(self, params: bytes) -> None:
+        """Register 134: u16 words, big-endian: high byte the outputs to set, low byte their
+        values (CO0-7 in the first word, DO0-7 in the second); applied now."""
+        now = self.clock()
+        for w in range(min(2, len(params) // 2)):
+            word = struct.unpack(">H", params[2 * w:2 * w + 2])[0]
+            for bit in range(8):
+                if word & (0x0100 << bit):
+                    self._edges.append((now, 8 * w + bit, 1 if word & (1 << bit) else 0))
+
+    def _arm_trigger(self, params: bytes) -> None:
+        """Register 144: [io u8, value u8, x y z fp32, radius fp32] (little-endian floats)."""
+        x, y, z, radius = struct.unpack("<4f", params[2:18])
+        self._armed.append(_PositionTrigger(params[0], 1 if params[1] else 0, (x, y, z),
+                                            max(radius, 0.0)))
+        self._schedule()
 
     def _move_line(self, params: bytes) -> int:
         values = struct.unpack("<10f", params[:40])
@@ -311,9 +472,10 @@ class FakeXArm:
         self._fail_next = None
         self._halt()   # a new motion replaces the one in progress from where it has got to
         del self._history[:-1000]
-        self._motion = _Motion(list(self._pose), target, time.monotonic(), duration, *fail,
+        self._motion = _Motion(list(self._pose), target, self.clock(), duration, *fail,
                                ramp=ramp)
         self._state = 1
+        self._schedule()
         return 0
 
     def _status(self) -> int:
@@ -329,7 +491,7 @@ class FakeXArm:
         out at once), so the time this thread waited for the interpreter, which a real-time
         controller does not spend, falls evenly on both halves of the round trip the client
         stamps it by, instead of all on the request's half."""
-        now = time.monotonic()
+        now = self.clock()
         self._advance(now)
         if register == 1:
             return self._status(), self.version.encode().ljust(40, b"\0")
@@ -379,6 +541,14 @@ class FakeXArm:
             return self._status(), struct.pack("<7f", *([0.0] * 7))
         if register == 124:
             return self._status(), self._rs485(params)
+        if register == 134:
+            self._set_outputs(params)
+            return self._status(), b""
+        if register == 144:
+            if len(params) < 18:
+                return self._status() | 0x08, b""
+            self._arm_trigger(params)
+            return self._status(), b""
         if register == 127:                     # TGPIO_W16B [bid, addr, fp32]
             addr = struct.unpack(">H", params[1:3])[0]
             if addr == 0x1A0B:
@@ -409,10 +579,10 @@ class FakeXArm:
             data = params[8:8 + 2 * count]
             if addr == 0x0C00 and count == 5:            # G2: enable, speed, force, position
                 g["target"] = struct.unpack(">i", data[6:10])[0]
-                g["t0"] = time.monotonic()
+                g["t0"] = self.clock()
             elif addr == 0x0700 and count == 2:          # xArm gripper target position
                 g["target"] = struct.unpack(">i", data[0:4])[0]
-                g["t0"] = time.monotonic()
+                g["t0"] = self.clock()
             elif addr == 0x0109:
                 g["err"] = 0
             return reply + struct.pack(">HH", addr, count)
@@ -420,7 +590,7 @@ class FakeXArm:
 
     def _frame(self, kind: str) -> bytes:
         with self._lock:
-            self._advance(time.monotonic())
+            self._advance(self.clock())
             size = 145 if kind == "normal" else 245
             enabled = 0xFF if self._enabled else 0x00
             out = struct.pack(">I", size)
@@ -443,6 +613,39 @@ class FakeXArm:
                 out += bytes(16)
             assert len(out) == size, (kind, len(out))
             return out
+
+    def _realtime_frame(self, t: float) -> bytes:
+        """The 30000 report for instant `t` (see the module docstring for the layout)."""
+        with self._lock:
+            self._advance(self.clock())
+            pose = self._pose_at(t)
+            motions = [*self._history[-2:], *(((self._motion, 1.0),) if self._motion else ())]
+            moving = any(m.t0 <= t < m.time_at(reached) for m, reached in motions)
+            state = 1 if moving else (2 if self._state == 1 else self._state)
+            bits = self._output_bits(t)
+        out = bytearray(REALTIME_SIZE)
+        struct.pack_into(">IQ", out, 0, REALTIME_SIZE, max(0, round(t * 1e6)))
+        out[12] = (state & 0x0F) | (self._mode << 4)
+        struct.pack_into("<6f", out, 424, *pose)          # target TCP pose
+        struct.pack_into("<6f", out, 472, *pose)          # actual TCP pose
+        struct.pack_into(">H", out, 786, bits)            # controller digital outputs
+        return bytes(out)
+
+    def _serve_realtime(self, conn: socket.socket) -> None:
+        """Frames at 200 Hz of the fake's clock, each for its own instant: a writer that runs
+        late catches up with frames stamped when they were due, not when they are sent."""
+        period = 1.0 / REALTIME_HZ
+        first = self.clock()
+        n = 0
+        while self._alive:
+            due = first + n * period
+            wait = due - self.clock()
+            if wait > 0:
+                time.sleep(min(wait, period))
+                continue
+            if not self.silent_reports:
+                conn.sendall(self._realtime_frame(due))
+            n += 1
 
     # ---- sockets --------------------------------------------------------------------------
 
@@ -493,7 +696,8 @@ class FakeXArm:
             if body is None:
                 return
             register, params = body[0], body[1:]
-            request = Request(register, REGISTERS.get(register, f"REG_{register}"), params)
+            request = Request(register, REGISTERS.get(register, f"REG_{register}"), params,
+                              self.clock())
             with self._lock:
                 self.requests.append(request)
                 if register not in REGISTERS:
@@ -502,7 +706,8 @@ class FakeXArm:
                                 register, params.hex())
                 if self.mute_commands:
                     continue
-                status, data = self._handle(register, params, received)
+                status, data = self._handle(register, params,
+                                            received if self.clock is time.monotonic else None)
             conn.sendall(struct.pack(">HHHBB", trans_id, prot_id, len(data) + 2, register,
                                      status) + data)
 

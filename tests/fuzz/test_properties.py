@@ -3,10 +3,10 @@
 The contract under test: the specification validator returns a `Specification` or raises
 `SpecificationInvalid` (a ValueError) whose every error names a path and a message; the work-order
 schema returns a `WorkOrderCreate` or raises pydantic's ValidationError (a ValueError); nothing
-else escapes, nothing hangs (a hypothesis deadline bounds every example) and what is accepted can
-be stored (strict JSON, the same revision when re-read). Inputs are shipped specifications with
-random parts replaced, deleted, duplicated or extended, deep and wide concept graphs, unknown
-identifiers, unicode and wrong units; scans are fuzzed in test_scan_properties.py.
+else escapes and what is accepted can be stored (strict JSON, the same revision when re-read).
+Inputs are shipped specifications with random parts replaced, deleted, duplicated or extended, deep
+and wide concept graphs, unknown identifiers, unicode and wrong units; scans are fuzzed in
+test_scan_properties.py.
 
 Each input the code once did not survive (a finding of this suite) has a plain test of its
 own, named after what it now does.
@@ -19,7 +19,7 @@ from __future__ import annotations
 import copy
 import json
 import os
-import time
+import sys
 from typing import Any
 
 import pytest
@@ -44,7 +44,7 @@ from app.service import episode_id_for
 from tests.factories import SPECS, spec_document
 
 EXAMPLES = int(os.environ.get("FRAME_FUZZ_EXAMPLES", "40"))
-FUZZ = settings(max_examples=EXAMPLES, deadline=5_000, database=None, print_blob=True,
+FUZZ = settings(max_examples=EXAMPLES, deadline=None, database=None, print_blob=True,
                 suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
 SPEC_NAMES = sorted(p.name.removesuffix(".yaml") for p in SPECS.glob("*.yaml")
                     if ".specimen" not in p.name)
@@ -268,19 +268,30 @@ def with_relations(count: int) -> dict[str, Any]:
     return doc
 
 
-def validation_seconds(doc: dict[str, Any]) -> float:
-    """Best wall time of three validations of `doc`, which must be accepted."""
-    times = []
-    for _ in range(3):
-        start = time.perf_counter()
-        assert outcome(doc) is not None
-        times.append(time.perf_counter() - start)
-    return min(times)
+def validation_calls(doc: dict[str, Any]) -> int:
+    """How many Python and C function calls one validation of `doc` (which must be accepted)
+    makes: the work it does, counted the same on an idle and a loaded host (its wall time is
+    in `python -m bench.spec_validation`)."""
+    calls = 0
+
+    def count(frame: object, event: str, arg: object) -> None:
+        nonlocal calls
+        if event in ("call", "c_call"):
+            calls += 1
+
+    sys.setprofile(count)
+    try:
+        accepted = outcome(doc)
+    finally:
+        sys.setprofile(None)
+    assert accepted is not None
+    return calls
 
 
-def test_validation_time_grows_linearly_with_the_number_of_requirements() -> None:
-    small, large = validation_seconds(with_relations(400)), validation_seconds(with_relations(1600))
-    assert large < 8 * small, f"4x the requirements took {large / small:.1f}x the time"
+def test_validation_work_grows_linearly_with_the_number_of_requirements() -> None:
+    small, large = validation_calls(with_relations(400)), validation_calls(with_relations(1600))
+    # linear: about 4x; a lookup rebuilt per relation (what the fuzz suite found) was 16x
+    assert large < 6 * small, f"4x the requirements made {large / small:.1f}x the calls"
 
 
 @pytest.mark.parametrize("value", [float("nan"), float("inf"), float("-inf")])

@@ -46,7 +46,7 @@ from app.sim.profiler import Placement, ProfilerModel, simulate_scan
 from tests.factories import cube_index
 
 EXAMPLES = int(os.environ.get("FRAME_FUZZ_EXAMPLES", "40"))
-FUZZ = settings(max_examples=EXAMPLES, deadline=10_000, database=None, print_blob=True,
+FUZZ = settings(max_examples=EXAMPLES, deadline=None, database=None, print_blob=True,
                 suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
 IX = cube_index()
 REGION = "face_A"

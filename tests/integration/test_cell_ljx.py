@@ -146,7 +146,7 @@ def test_luminance_words_are_decoded_when_the_controller_sends_them(
     assert np.array_equal(batch.height_raw, expected_heights(np.arange(10), 1.5, 4))
 
 
-def test_high_speed_collects_profiles_with_monotonic_host_timestamps(
+def test_high_speed_collects_profiles_dated_by_trigger_count_with_host_arrival_stamps(
         profiler: LjxProfiler) -> None:
     started = time.monotonic()
     profiler.start_high_speed(profiles_per_callback=40)
@@ -163,12 +163,11 @@ def test_high_speed_collects_profiles_with_monotonic_host_timestamps(
     assert stamps.shape == (n,) and np.all(np.diff(stamps) >= 0)
     assert np.all(np.diff(stamps[::40]) > 0)              # one stamp per callback batch
     assert started < stamps[0] < stamps[-1] < time.monotonic()
-    t0 = batch.first_trigger_s(8000)
-    assert started <= t0 <= stamps[0]
     hm = ljx_height_map(batch, pitch_v_mm=0.01, origin_v_mm=0.0, z_center_mm=1.5,
                         z_range_mm=4.25, region_id="top", calibration_id="cal-1",
-                        trigger_hz=8000, first_trigger_s=t0)
-    assert hm.row_time_s is not None and np.all(hm.row_time_s <= stamps + 1e-9)
+                        trigger_hz=8000, first_trigger_s=2.0)
+    assert hm.row_time_s is not None
+    np.testing.assert_allclose(hm.row_time_s, 2.0 + np.arange(n) / 8000, atol=1e-9)
     assert (batch.x_start, batch.x_pitch) == (X_START, X_PITCH)
 
 

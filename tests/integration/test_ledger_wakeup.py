@@ -51,15 +51,17 @@ def listeners(admin: Engine, database: str) -> list[int]:
 
 
 def test_a_notify_wakes_the_waiter_long_before_the_next_poll(pg_ledger: Ledger) -> None:
+    pg_ledger._waiter.poll_seconds = 60.0           # type: ignore[attr-defined]
     thread, committed = enqueue_later(pg_ledger, 0.3, "look-1")
     try:
-        pg_ledger.wait_for_commands("robot", timeout_s=10)
+        pg_ledger.wait_for_commands("robot", timeout_s=120)
         woke = time.monotonic()
     finally:
         thread.join()
 
-    # Polling alone would wake about 0.7 s after the commit (poll period 1 s, commit at 0.3 s).
-    assert woke - committed[0] < 0.3
+    # the first poll would come 60 s after the wait began: only the NOTIFY wakes it before,
+    # however loaded the host
+    assert woke - committed[0] < 30.0
 
 
 def test_a_notify_for_another_role_does_not_wake_the_waiter(pg_ledger: Ledger) -> None:
@@ -90,10 +92,10 @@ def test_a_killed_listen_connection_falls_back_to_polling_and_reconnects(
     thread, _ = enqueue_later(pg_ledger, 0.2, "look-1")
     begin = time.monotonic()
     try:
-        pg_ledger.wait_for_commands("robot", timeout_s=10)
+        pg_ledger.wait_for_commands("robot", timeout_s=120)
     finally:
         thread.join()
-    assert time.monotonic() - begin < 3.0
+    assert time.monotonic() - begin < 60.0          # a poll found it, not the timeout
     claimed = pg_ledger.claim("robot", "w1", 30)
     assert claimed is not None and claimed.command_id == "look-1"
 

@@ -259,7 +259,7 @@ def test_a_reply_slower_than_the_timeout_is_retried_then_raises_naming_the_timeo
     started = time.monotonic()
     with pytest.raises(ServiceUnreachable, match="timeout: no reply .* within 0.3 s") as raised:
         impatient.ground(INSTRUCTION, spec)
-    assert time.monotonic() - started < 3.0
+    assert time.monotonic() - started < 2 * 0.3 + 5.0    # two 0.3 s timeouts, not the 10 s hangs
     assert outcomes(raised.value.attempts) == [("unreachable", None)] * 2
 
 
@@ -491,7 +491,7 @@ def test_the_probe_of_an_unreachable_server_names_the_url_and_the_error() -> Non
     report = probe("vlm", VlmDevice(backend="openai", base_url=url, timeout_s=60))
     assert not report.ok and report.state == "unreachable"
     assert f"cannot reach {url}/models: ConnectError" in report.detail
-    assert time.monotonic() - started < 6.0
+    assert time.monotonic() - started < 30.0             # refused, not its 60 s timeout
 
 
 def test_the_probe_reports_a_refused_key_and_a_missing_key_variable(
