@@ -46,7 +46,7 @@ from xarm.x3.code import APIState
 
 from app.cell.config import ArmDevice, Pose
 from app.cell.devices import DeviceFault, DeviceReport, DeviceUnreachable, WorkspaceViolation
-from app.cell.xarm_realtime import RealtimeLog
+from app.cell.xarm_realtime import RealtimeLog, probe_realtime
 
 _CONNECT_LOCK = threading.Lock()
 
@@ -364,9 +364,15 @@ class XArm:
         return DeviceFault(self.name, detail, code=name)
 
 
+# the arm that sweeps the profiler (the cell config's device name): its preflight also needs
+# the real-time report, which the sweep's pose log is read from (app/cell/xarm_realtime.py)
+SWEEP_ARM = "measurement_arm"
+
+
 def probe(name: str, cfg: ArmDevice) -> DeviceReport:
     """Preflight: connect without enabling the motors, read version, state and error/warning
-    codes, disconnect. Never raises."""
+    codes, disconnect, then read one frame of the real-time report (port 30000; a failure
+    fails the measurement arm only). Never raises."""
     endpoint = f"{cfg.host}:{cfg.command_port}"
     try:
         arm = XArm(name, cfg)
@@ -390,6 +396,15 @@ def probe(name: str, cfg: ArmDevice) -> DeviceReport:
     extra = {"sn": str(st["sn"]), "firmware": str(st["detail"]),
              "report": f"{cfg.report_port} ({REPORT_TYPES[cfg.report_port]})"}
     detail = ""
+    try:
+        probe_realtime(name, cfg.host, timeout_s=cfg.connect_timeout_s)
+        extra["realtime"] = "30000"
+    except DeviceFault as exc:
+        extra["realtime"] = "unavailable"
+        if name == SWEEP_ARM:
+            return DeviceReport(name, BACKEND, endpoint, ok=False, state="no real-time report",
+                                version=st["version"], extra=extra,
+                                detail=f"{exc} — the scan sweep dates profile rows by it")
     if st["warn"]:
         extra["warn"] = str(st["warn"])
         detail = f"controller warning {st['warn']} ({ControllerWarn(st['warn']).title['en']})"

@@ -50,6 +50,15 @@ def parse_frame(frame: bytes) -> tuple[float, Pose, int]:
             int(report.state))
 
 
+def probe_realtime(name: str, host: str, *, timeout_s: float = 5.0,
+                   port: int = REALTIME_PORT) -> float:
+    """Read one frame of the real-time report (the preflight's check that a sweep can be
+    logged): the controller's time in s; DeviceUnreachable or DeviceFault naming what failed."""
+    log = RealtimeLog(name, host, connect_timeout_s=timeout_s, port=port).start()
+    times, _ = log.stop(await_settled=False)
+    return float(times[-1])
+
+
 class RealtimeLog:
     """Reads the real-time report from a thread into (controller time, pose) samples."""
 

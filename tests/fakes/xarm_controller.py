@@ -197,9 +197,10 @@ class FakeXArm:
     def __init__(self, host: str | None = None, *, time_factor: float = 0.05,
                  report_hz: float = 20.0, version: str = "v1.12.10",
                  pose: tuple[float, ...] = (300.0, 0.0, 400.0, 180.0, 0.0, 0.0),
-                 clock: Callable[[], float] = time.monotonic) -> None:
+                 clock: Callable[[], float] = time.monotonic, realtime: bool = True) -> None:
         self.host = host or free_loopback_host()
         self.clock = clock
+        self.realtime = realtime       # False: firmware before 2.1.0, no port 30000
         self.time_factor, self.report_period = time_factor, 1.0 / report_hz
         self.version = f"6,6,XI1304,AC1303,{version}"
         self.sn = "XI1304"
@@ -235,7 +236,8 @@ class FakeXArm:
         self._listen(COMMAND_PORT, self._serve_commands)
         for port, kind in REPORT_PORTS.items():
             self._listen(port, lambda c, k=kind: self._serve_reports(c, k))
-        self._listen(REALTIME_PORT, self._serve_realtime)
+        if self.realtime:
+            self._listen(REALTIME_PORT, self._serve_realtime)
         return self
 
     def close(self) -> None:

@@ -246,6 +246,24 @@ def test_probe_reports_a_live_controller_without_enabling_it() -> None:
         assert "Self-Collision" in failed.detail
 
 
+def test_probe_reads_the_real_time_report_and_fails_a_sweeping_arm_without_it() -> None:
+    with FakeXArm(time_factor=TIME_FACTOR) as current:
+        report = probe("measurement_arm", arm_config(current.host))
+        assert report.ok, report
+        assert report.extra["realtime"] == "30000"
+    # firmware before 2.1.0 serves no port 30000: the manipulator does without it, the
+    # measurement arm cannot date a sweep's rows and fails, naming the port and the firmware
+    with FakeXArm(time_factor=TIME_FACTOR, realtime=False) as old:
+        manipulator = probe("manipulator", arm_config(old.host))
+        assert manipulator.ok, manipulator
+        assert manipulator.extra["realtime"] == "unavailable"
+        sweeping = probe("measurement_arm", arm_config(old.host))
+        assert not sweeping.ok
+        assert sweeping.state == "no real-time report"
+        assert f"{old.host}:30000" in sweeping.detail
+        assert "firmware 2.1.0" in sweeping.detail
+
+
 def test_probe_on_a_closed_port_names_the_endpoint() -> None:
     host = free_loopback_host()
     report = probe("measurement_arm", arm_config(host))
