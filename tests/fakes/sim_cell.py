@@ -55,7 +55,9 @@ from tests.vlm_fake import FakeChatServer
 
 ROOT = Path(__file__).resolve().parents[2]
 SIM_CELL = ROOT / "specs" / "cells" / "sim.yaml"
-CAMERA = {"width": 640, "height": 480, "fps": 30}
+# the feed is a live stream from another process: how long a capture may wait is a deadline
+# against host scheduling, so it is generous (a busy 2-core CI host starved the 2 s default)
+CAMERA = {"width": 640, "height": 480, "fps": 30, "capture_timeout_s": 20.0}
 SERIALS = {"wrist_camera": "SIM-WRIST-0001", "top_camera": "SIM-TOP-0001"}
 AT_POSE_MM, AT_POSE_DEG = 0.5, 0.5
 
@@ -304,7 +306,7 @@ class SimBackedCell:
         d["measurement_arm"].update(arm, host=self.measurement_arm.host)
         d["profiler"] = {"backend": "ljx8000", "library_path": str(self.ljx_library),
                          "host": "127.0.0.1", "command_port": self.ljx_ports[0],
-                         "high_speed_port": self.ljx_ports[1], "timeout_ms": 3000}
+                         "high_speed_port": self.ljx_ports[1], "timeout_ms": 10000}
         for name, serial in SERIALS.items():
             d[name] = {"backend": "realsense", "serial": serial, **CAMERA}
         d["vla"] = {"backend": "openpi", "url": "ws://127.0.0.1:0", "control_hz": 50.0,

@@ -87,8 +87,9 @@ def feed(scene: Scene) -> Iterator[CameraFeedServer]:
 def fed(feed: CameraFeedServer) -> Iterator[tuple[FedD435i, RealSenseCamera]]:
     device = FedD435i(feed.endpoint, camera_config(serial=SERIAL), name="wrist_camera").start()
     try:
+        # frames come from the feed's threads: a generous deadline for captures that succeed
         with RealSenseCamera("wrist_camera", camera_config(serial=SERIAL), device=device.device,
-                             capture_timeout_s=1.0) as camera:
+                             capture_timeout_s=10.0) as camera:
             yield device, camera
     finally:
         device.stop()
@@ -126,14 +127,16 @@ def test_a_lost_feed_times_the_capture_out_and_a_returning_one_is_streamed_again
     device = FedD435i(server.endpoint, camera_config(), retry_s=0.05).start()
     try:
         with RealSenseCamera("top_camera", camera_config(), device=device.device,
-                             capture_timeout_s=0.5) as camera:
+                             capture_timeout_s=10.0) as camera:
             assert camera.serial == DEFAULT_SERIAL
             assert decode_observation(camera.capture().color) == scene.payload
             server.stop()
+            camera.capture_timeout_s = 0.5    # now a timeout is what the test waits for
             with pytest.raises(DeviceFault, match="no colour") as caught:
                 for _ in range(10):       # frames already queued may still come out first
                     camera.capture()
             assert caught.value.code == "timeout"
+            camera.capture_timeout_s = 10.0
             fed_while_lost = device.frames_fed
             scene.payload = observation("look_top", ["top"])
             with CameraFeedServer(scene, port=port):

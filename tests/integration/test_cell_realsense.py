@@ -62,8 +62,10 @@ def same_size() -> SoftwareD435i:
 
 @pytest.fixture(scope="module")
 def camera(same_size: SoftwareD435i) -> Iterator[RealSenseCamera]:
+    # a generous deadline for the captures that succeed (librealsense matches the pairs on its
+    # own threads); the timeout test shortens it for itself
     cam = RealSenseCamera("wrist_camera", camera_config(serial=SERIAL), device=same_size.device,
-                          capture_timeout_s=0.5)
+                          capture_timeout_s=10.0)
     yield cam
     cam.close()
 
@@ -110,8 +112,13 @@ def test_a_pair_missing_its_depth_is_skipped_and_the_next_complete_one_returned(
 
 def test_capture_times_out_as_a_device_fault_when_no_frame_arrives(
         camera: RealSenseCamera) -> None:
-    with pytest.raises(DeviceFault, match=r"wrist_camera: no colour \+ depth frame within 0.5 s"):
-        camera.capture()
+    camera.capture_timeout_s = 0.5
+    try:
+        with pytest.raises(DeviceFault,
+                           match=r"wrist_camera: no colour \+ depth frame within 0.5 s"):
+            camera.capture()
+    finally:
+        camera.capture_timeout_s = 10.0
 
 
 @pytest.fixture(scope="module")
@@ -120,7 +127,7 @@ def other_size() -> Iterator[tuple[SoftwareD435i, RealSenseCamera]]:
     device = SoftwareD435i(color=DISTORTED, depth=DEPTH_64x48, fps=FPS, depth_units_m=0.001,
                            serial="SW-2")
     with RealSenseCamera("top_camera", camera_config(), device=device.device,
-                         capture_timeout_s=1.0) as cam:
+                         capture_timeout_s=10.0) as cam:
         yield device, cam
 
 

@@ -61,6 +61,8 @@ POINTS, X_START, X_PITCH = 400, -500_000, 5_000       # 0.01 µm: X from -5 mm, 
 SPECIALS = (ReturnCode.ALARM, ReturnCode.INVALID, ReturnCode.DEAD_ZONE,
             ReturnCode.NOT_PROCESSED)
 
+CAPTURE_S = 10.0        # a capture that is expected to succeed waits at most this long
+
 
 def colour_pattern(n: int) -> np.ndarray:
     """A different RGB image per frame number."""
@@ -184,10 +186,12 @@ def cameras() -> Iterator[tuple[RealSenseCamera, RealSenseCamera]]:
     wrist = top = None
     try:
         section = CameraDevice(backend="realsense", width=W, height=H, fps=FPS)
+        # frames come from a feeder thread: a generous deadline, so a busy host's scheduling
+        # never reads as a camera that sent nothing
         wrist = RealSenseCamera("wrist_camera", section, device=wrist_dev.device,
-                                capture_timeout_s=1.0)
+                                capture_timeout_s=CAPTURE_S)
         top = RealSenseCamera("top_camera", section, device=top_dev.device,
-                              capture_timeout_s=1.0)
+                              capture_timeout_s=CAPTURE_S)
         yield wrist, top
     finally:
         for cam in (wrist, top):

@@ -55,13 +55,19 @@ def race(url: str, name: str, rounds: int, start: Barrier, results: Queue[object
         ledger.dispose()
 
 
-def claim_all(url: str, name: str, start: Barrier, results: Queue[object]) -> None:
-    """Claim and complete robot commands until none is left; report the ids this worker got."""
+def claim_all(url: str, name: str, start: Barrier, results: Queue[object],
+              held: Barrier | None = None) -> None:
+    """Claim and complete robot commands until none is left; report the ids this worker got.
+
+    With `held`, every claimer holds its first claim until all have one: they compete for the
+    same queue by construction, however the host schedules them."""
     ledger = Ledger(url, create_schema=False)
     got: list[str] = []
     try:
         start.wait(TIMEOUT_S)
         while (claimed := ledger.claim("robot", name, 60)) is not None:
+            if held is not None and not got:
+                held.wait(TIMEOUT_S)
             got.append(claimed.command_id)
             outcome = NewEvent("LookObserved", {"by": name}, idempotency_key=claimed.command_id)
             ledger.append(
@@ -146,10 +152,10 @@ def test_claimers_in_separate_processes_never_get_the_same_command(
         look = NewCommand(f"look-{i}", f"ep-{i}", "robot", "Look", {"i": i})
         ledger.append(f"ep-{i}", 0, [NewEvent("WorkOrderAccepted", {})], commands=[look])
     claimers = 4
-    start = SPAWN.Barrier(claimers)
+    start, held = SPAWN.Barrier(claimers), SPAWN.Barrier(claimers)
     results: Queue[object] = SPAWN.Queue()
     workers = [
-        SPAWN.Process(target=claim_all, args=(ledger_url, f"w{n}", start, results))
+        SPAWN.Process(target=claim_all, args=(ledger_url, f"w{n}", start, results, held))
         for n in range(claimers)
     ]
     for process in workers:
@@ -160,6 +166,7 @@ def test_claimers_in_separate_processes_never_get_the_same_command(
     claimed = [command_id for ids in got.values() for command_id in ids]
     assert len(claimed) == len(set(claimed)), "a command was handed to two claimers"
     assert set(claimed) == {f"look-{i}" for i in range(commands)}
-    assert sum(1 for ids in got.values() if ids) > 1, "the claimers must have competed"
+    # each held a claim of its own at once, so four distinct commands were out together
+    assert all(got.values()), "every claimer must have held a claim while the others did"
     assert ledger.pending_commands() == []
     assert all(ledger.stream_version(f"ep-{i}") == 2 for i in range(commands))
