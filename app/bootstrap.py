@@ -50,6 +50,10 @@ class Settings(BaseSettings):
     callback_allowed_hosts: str = ""       # comma list of callback hosts (*.suffix ok); "" = any
     callback_concurrency: int = 8          # deliveries one notifier keeps in flight
     cell_config: Path | None = None        # frame-cell/1 YAML choosing each device's backend
+    # the grounder the model role runs: `embedded` (embedded-v2; POST /v1/work-orders refuses
+    # an instruction it cannot account for, with a 422) or `remote` (a VLM grounder: the same
+    # case ends UNRESOLVED before any motion)
+    grounder: Literal["embedded", "remote"] = "embedded"
 
     @property
     def resolved_database_url(self) -> str:

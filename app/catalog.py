@@ -6,6 +6,8 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
+from app import lexicons
+from app.domain.grounding.embedded import Grounder
 from app.domain.spec import Specification, SpecIndex, parse_specification, revision
 from app.ledger import Ledger, NewEvent
 
@@ -31,6 +33,7 @@ class Catalog:
     def __init__(self, ledger: Ledger) -> None:
         self.ledger = ledger
         self._cache: dict[str, StoredSpecification] = {}
+        self._grounders: dict[str, Grounder] = {}
 
     def register(self, document: Mapping[str, Any], registered_by: str | None = None
                  ) -> tuple[StoredSpecification, bool]:
@@ -65,6 +68,14 @@ class Catalog:
     def index(self, rev: str) -> SpecIndex:
         """A SpecIndex for a stored revision."""
         return SpecIndex(self.get(rev).spec)
+
+    def grounder(self, rev: str) -> Grounder:
+        """The embedded grounder (newest lexicon) of a stored revision, built once: a stored
+        revision never changes."""
+        hit = self._grounders.get(rev)
+        if hit is None:
+            hit = self._grounders[rev] = Grounder(self.index(rev), lexicons.load())
+        return hit
 
     def list(self) -> list[dict[str, Any]]:
         """Summary rows of every stored specification, oldest first."""

@@ -209,6 +209,7 @@ def ledger_verify(
 @cli.command()
 def replay(episode_id: str, data_dir: DataDir = None, database_url: DbUrl = None) -> None:
     """Re-derive every decision and measurement of an episode from its inputs and blobs."""
+    from app import lexicons
     from app.domain.episode.replay import replay as run_replay
 
     c = bootstrap(cli_settings(data_dir, database_url))
@@ -216,7 +217,7 @@ def replay(episode_id: str, data_dir: DataDir = None, database_url: DbUrl = None
         ep = c.service.read(episode_id)
         assert ep.state.order is not None
         report = run_replay(c.service.context(ep.state.order.specification), ep.events,
-                            c.service.load_scans)
+                            c.service.load_scans, lexicons.load_label)
     finally:
         c.close()
     typer.echo(f"episode {episode_id}: {report.events} events, {report.inputs} inputs, "

@@ -125,6 +125,11 @@ def describe(event_type: str, p: Mapping[str, Any]) -> str:
     if event_type in ("VerdictAuthorized", "DirectVerdictReleased"):
         bad = p.get("nonconforming") or []
         return f"{p.get('verdict')}" + (f" (nonconforming: {_fmt(bad)})" if bad else "")
+    if event_type == "InstructionGrounded" and p.get("explanation"):
+        read = [f"“{s.get('span')}” → {_fmt(s.get('targets') or [s.get('as')])}"
+                for s in p["explanation"] if s.get("as") not in ("neutral", "value")]
+        head = f"abstained: {p['abstained']}; " if p.get("abstained") else ""
+        return head + "; ".join(read) + f" (lexicon {p.get('lexicon')})"
     if event_type == "ScopeExpanded":
         reqs = p.get("requirements") or []
         return f"{len(reqs)} requirements: {_fmt(reqs)}"

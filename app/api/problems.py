@@ -23,10 +23,12 @@ class Problem(Exception):
 
     def __init__(self, status: int, slug: str, title: str, detail: str,
                  errors: list[dict[str, Any]] | None = None,
-                 headers: dict[str, str] | None = None) -> None:
+                 headers: dict[str, str] | None = None,
+                 extensions: dict[str, Any] | None = None) -> None:
         super().__init__(detail)
         self.status, self.slug, self.title, self.detail = status, slug, title, detail
         self.errors, self.headers = errors, headers
+        self.extensions = extensions or {}    # RFC 9457 extension members
 
 
 def problem_response(request: Request, p: Problem) -> JSONResponse:
@@ -35,6 +37,8 @@ def problem_response(request: Request, p: Problem) -> JSONResponse:
                             "detail": p.detail, "instance": str(request.url.path)}
     if p.errors is not None:
         body["errors"] = p.errors
+    for key, value in p.extensions.items():
+        body.setdefault(key, value)
     return JSONResponse(jsonable_encoder(body), status_code=p.status,
                         media_type="application/problem+json", headers=p.headers)
 

@@ -120,6 +120,21 @@ def normalized_deviation(r: Requirement, value_mm: float | None) -> float | None
     return (value_mm - r.nominal_mm) / r.tolerance_mm
 
 
+def _grounding(events: Sequence[ev.Event]) -> dict[str, Any] | None:
+    """How the instruction was read: the grounder, its lexicon revision, and every span that
+    selects something (neutral words are left out; the event keeps them all)."""
+    grounded = [e for e in events if isinstance(e, ev.InstructionGrounded)]
+    if not grounded:
+        return None
+    g = grounded[-1]
+    spans = [{"span": s.get("span"), "as": s.get("as"), "targets": list(s.get("targets", ())),
+              "note": s.get("note", "")}
+             for s in g.explanation if s.get("as") not in ("neutral", "value")]
+    return {"grounder": g.grounder, "lexicon": g.lexicon, "abstained": g.abstained,
+            "unexplained": list(g.unexplained), "requirements": list(g.requirements),
+            "spans": spans}
+
+
 def _work_order(order: ev.WorkOrderAccepted | None) -> dict[str, Any] | None:
     if order is None:
         return None
@@ -271,6 +286,7 @@ def build_report(
             "acquired": list(state.scope),
             "concept_names": {c: index.concepts[c].name for c in state.concepts
                               if c in index.concepts},
+            "grounding": _grounding(events),
         },
         "method": state.method,
         "requirements": requirements,

@@ -59,22 +59,39 @@ def ground_by_vocabulary(instruction: str, spec: Specification) -> Grounding:
 
 def validate_grounding(proposed: Iterable[object], index: SpecIndex) -> tuple[str, ...]:
     """Schema check of a grounder output: a non-empty list of concept ids declared in S."""
-    items = list(proposed)
-    unknown = [str(c) for c in items if not isinstance(c, str) or c not in index.concepts]
+    concepts, _ = validate_proposal(proposed, (), index)
+    return concepts
+
+
+def validate_proposal(concepts: Iterable[object], requirements: Iterable[object],
+                      index: SpecIndex) -> tuple[tuple[str, ...], tuple[str, ...]]:
+    """Schema check of a grounder output: concept ids and requirement ids declared in S, at
+    least one of either."""
+    cs, rs = list(concepts), list(requirements)
+    unknown = [str(c) for c in cs if not isinstance(c, str) or c not in index.concepts]
+    unknown += [str(r) for r in rs if not isinstance(r, str) or r not in index.requirements]
     if unknown:
         raise GroundingRejected(unknown, f"identifiers not declared in S: {', '.join(unknown)}")
-    if not items:
+    if not cs and not rs:
         raise GroundingRejected((), "the instruction grounded to no concept of S")
-    return tuple(dict.fromkeys(str(c) for c in items))
+    return (tuple(dict.fromkeys(str(c) for c in cs)),
+            tuple(dict.fromkeys(str(r) for r in rs)))
 
 
-def expand(index: SpecIndex, concepts: Iterable[str]) -> dict[str, str]:
+def expand(index: SpecIndex, concepts: Iterable[str],
+           requirements: Iterable[str] = ()) -> dict[str, str]:
     """Expand_S: the leaf requirements reached from concepts, each with the concept that brought it.
 
-    The result is ordered by the requirement order in S, so the same concepts always produce the
-    same scope, whatever order they were proposed in.
+    `requirements` are leaf requirements a grounder selected directly (a characteristic of a
+    feature, say); each brings itself and the constituents it relates. The result is ordered by
+    the requirement order in S, so the same proposal always produces the same scope, whatever
+    order it was made in.
     """
     via: dict[str, str] = {}
+    for rid in requirements:
+        via.setdefault(rid, rid)
+        for constituent in index.requirements[rid].relates:
+            via.setdefault(constituent, rid)
     for root in concepts:
         # depth first in declaration order, as a recursion would go, without recursing (a
         # specification may nest concepts thousands deep)

@@ -219,6 +219,15 @@ def render_pdf(report: AuditReport) -> bytes:
     names = r["scope"].get("concept_names", {})
     pdf.text_line("Grounded concepts: " + ", ".join(
         f"{c} ({names[c]})" if c in names else c for c in r["scope"]["concepts"]))
+    grounding = r["scope"].get("grounding") or {}
+    if grounding.get("spans"):
+        pdf.text_line(f"How the instruction was read ({grounding['grounder']}, lexicon "
+                      f"{grounding.get('lexicon') or '–'}):", size=7.5)
+        pdf.grid([["Words", "Read as", "Selects"]]
+                 + [[f"“{s['span']}”", str(s["as"]), ", ".join(s["targets"]) or "–"]
+                    for s in grounding["spans"]], (60, 30, 96), size=7)
+    if grounding.get("abstained"):
+        pdf.text_line(f"Grounding abstained: {grounding['abstained']}", bold=True)
     pdf.grid([["Requirement", "Brought in by concept"]]
              + [[s["id"], str(s["via"] or "–")] for s in r["scope"]["requirements"]],
              (60, 126))

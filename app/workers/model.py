@@ -1,10 +1,10 @@
-"""Model role: instruction grounding (embedded vocabulary grounder) and region matching (VLM)."""
+"""Model role: instruction grounding (the embedded grounder) and region matching (VLM)."""
 
 from __future__ import annotations
 
 from app.catalog import Catalog
 from app.domain.episode import events as ev
-from app.domain.scope import ground_by_vocabulary
+from app.domain.grounding.embedded import EmbeddedGrounding
 from app.ledger import BlobStore, ClaimedCommand
 from app.sim.agent import SimController
 from app.sim.cell import CHOOSE_SECONDS, MATCH_SECONDS, SimCell
@@ -34,13 +34,10 @@ class EmbeddedModels:
                                backend="embedded", **c)
 
     def ground(self, cmd: ClaimedCommand) -> ev.Event:
-        """Ground the instruction to concept ids of S."""
+        """Ground the instruction with the embedded grounder (embedded-v2, newest lexicon)."""
         p = cmd.payload
-        spec = self.catalog.get(p["specification"]).spec
-        g = ground_by_vocabulary(p["instruction"], spec)
-        return ev.InstructionGrounded(command_id=cmd.command_id, grounder=g.grounder,
-                                      concepts=list(g.concepts), matched=dict(g.matched),
-                                      backend="embedded")
+        g = self.catalog.grounder(p["specification"]).ground(p["instruction"])
+        return grounded_event(cmd.command_id, g)
 
     def match(self, cmd: ClaimedCommand) -> ev.Event:
         """Score every specification region against one LOOK image."""
@@ -49,3 +46,13 @@ class EmbeddedModels:
         scores = self.cell.match(p["part_serial"], image, p["regions"], cmd.command_id)
         return ev.RegionsMatched(command_id=cmd.command_id, view=p["view"], round=p["round"],
                                  scores=scores, model="sim-vlm-1", duration_s=MATCH_SECONDS)
+
+
+def grounded_event(command_id: str, g: EmbeddedGrounding) -> ev.InstructionGrounded:
+    """The InstructionGrounded event of an embedded grounding, its explanation and lexicon
+    revision included (replay re-reads the instruction with that revision)."""
+    return ev.InstructionGrounded(
+        command_id=command_id, grounder=g.grounder, concepts=list(g.concepts),
+        requirements=list(g.requirements), matched=dict(g.matched),
+        explanation=[s.as_dict() for s in g.explanation], lexicon=g.lexicon,
+        abstained=g.abstained, unexplained=list(g.unexplained), backend="embedded")

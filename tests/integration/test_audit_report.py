@@ -302,6 +302,13 @@ def test_html_shows_verdict_requirements_failure_codes_revision_and_chain_head(
                 assert code in cells[-1]
     text = doc.text_content()
     assert data["specification"]["revision"] in text
+    # how the instruction was read: every selecting span, with the lexicon revision
+    grounding = data["scope"]["grounding"]
+    assert grounding["grounder"] == "embedded-v2" and grounding["lexicon"] in text
+    assert {s["span"] for s in grounding["spans"]} == {"bolt pattern", "ready for assembly"}
+    scope_text = doc.get_element_by_id("scope").text_content()
+    for s in grounding["spans"]:
+        assert f"“{s['span']}”" in scope_text and ", ".join(s["targets"]) in scope_text
     assert data["ledger"]["chain_head_hash"] in doc.find(".//footer").text_content()
     for rid in data["verdict"]["nonconforming"]:
         assert "NONCONFORMING" in doc.get_element_by_id(f"req-{rid}").text_content()
@@ -336,6 +343,8 @@ def test_pdf_has_the_same_content_and_the_ledger_on_every_page(reacquired: Run) 
         assert _limit_text(q) in everything
     assert "Z_CLIPPED_BELOW" in everything
     assert data["instruction"] in everything
+    assert data["scope"]["grounding"]["lexicon"] in everything
+    assert "“ready for assembly”" in everything
     stamp = datetime.fromisoformat(data["ledger"]["last_recorded_at"])
     assert f"/CreationDate (D:{stamp:%Y%m%d%H%M%S}".encode() in pdf
 

@@ -9,6 +9,7 @@ from pathlib import Path
 
 import pytest
 
+from app import lexicons
 from app.domain.episode import events as ev
 from app.domain.episode.replay import replay
 from tests.cell import InProcessCell, actions, of_type
@@ -138,3 +139,51 @@ def test_a_badly_bowed_face_is_measured_nonconforming_not_left_unresolved(
     assert ep.state.outcome == "NO-PASS"
     flat = of_type(ep, ev.EvidenceAdmitted)[0]
     assert 0.040 < flat.value_mm < 0.065
+
+
+def test_replay_reads_every_embedded_grounding_again_with_its_pinned_lexicon(
+        sqlite_cell: InProcessCell) -> None:
+    ep = sqlite_cell.run(sqlite_cell.start("WO-G1"))
+    ctx = sqlite_cell.container.service.context(ep.state.order.specification)
+    load_scans = sqlite_cell.container.service.load_scans
+    grounded = of_type(ep, ev.InstructionGrounded)[0]
+    assert grounded.grounder == "embedded-v2" and grounded.lexicon == lexicons.load().label
+    assert replay(ctx, ep.events, load_scans, lexicons.load_label).divergences == ()
+    events = list(ep.events)
+    i = events.index(grounded)
+    # a recorded grounding that the pinned lexicon does not reproduce is reported
+    edited = grounded.model_copy(update={"explanation": grounded.explanation[1:]})
+    events[i] = edited
+    report = replay(ctx, events, load_scans, lexicons.load_label)
+    assert [d.input_type for d in report.divergences] == ["InstructionGrounded"]
+    assert "re-grounded differently: grounding.explanation" in report.divergences[0].message
+    # a revision this installation does not ship is named, not silently skipped
+    events[i] = grounded.model_copy(update={"lexicon": "r999:abcdef012345"})
+    report = replay(ctx, events, load_scans, lexicons.load_label)
+    assert "cannot re-ground" in report.divergences[0].message
+    assert "r999 is not shipped" in report.divergences[0].message
+
+
+def test_a_ledger_grounded_by_the_vocabulary_grounder_still_replays(
+        sqlite_cell: InProcessCell) -> None:
+    # an episode recorded before embedded-v2: the grounding is an input as recorded (concepts
+    # only, no requirements, no lexicon) and every decision after it is re-derived
+    ep = sqlite_cell.run(sqlite_cell.start("WO-G2"))
+    events = list(ep.events)
+    i = next(k for k, e in enumerate(events) if isinstance(e, ev.InstructionGrounded))
+    concepts = list(events[i].concepts)
+    assert concepts and not events[i].requirements
+    old = ev.InstructionGrounded(command_id=events[i].command_id,
+                                 grounder="embedded-vocabulary", concepts=concepts,
+                                 matched=dict(events[i].matched), backend="embedded")
+    stored = ev.to_payload(old)
+    for key in ("requirements", "explanation", "lexicon", "abstained", "unexplained"):
+        stored.pop(key)            # the fields an old event does not have
+    events[i] = ev.from_payload("InstructionGrounded", old.schema_version, stored)
+    scope_grounded = next(k for k, e in enumerate(events) if isinstance(e, ev.ScopeGrounded))
+    events[scope_grounded] = ev.ScopeGrounded(concepts=concepts,
+                                              grounder="embedded-vocabulary")
+    ctx = sqlite_cell.container.service.context(ep.state.order.specification)
+    report = replay(ctx, events, sqlite_cell.container.service.load_scans,
+                    lexicons.load_label)
+    assert report.divergences == () and report.state.outcome == "PASS"

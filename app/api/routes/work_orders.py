@@ -59,6 +59,8 @@ def create_work_order(body: WorkOrderCreate, response: Response, container: Cont
             raise _invalid("callback_url", f"host '{body.callback_url.host}' is not an allowed "
                            f"callback host (allowed: {', '.join(allowed)})")
     episode_id = episode_id_for(body.order_id)
+    if container.settings.grounder == "embedded" and not _exists(container, episode_id):
+        _refuse_ungroundable(container, body.specification, body.instruction)
     order = WorkOrderAccepted(
         episode_id=episode_id, order_id=body.order_id, specification=body.specification,
         specification_id=spec.id, instruction=body.instruction, part_serial=body.part_serial,
@@ -71,6 +73,30 @@ def create_work_order(body: WorkOrderCreate, response: Response, container: Cont
     response.headers["Location"] = url
     return WorkOrderPublic(episode_id=episode_id, order_id=body.order_id, created=created,
                            episode_url=url)
+
+
+def _exists(container: ContainerDep, episode_id: str) -> bool:
+    try:
+        container.service.read(episode_id)
+    except EpisodeNotFound:
+        return False
+    return True
+
+
+def _refuse_ungroundable(container: ContainerDep, specification: str, instruction: str) -> None:
+    """An instruction the embedded grounder cannot account for is refused before anything is
+    stored: a 422 naming the words, with what the specification can inspect."""
+    grounder = container.catalog.grounder(specification)
+    g = grounder.ground(instruction)
+    if g.abstained is None:
+        return
+    words = list(g.unexplained)
+    message = (f"the instruction cannot be grounded in {specification}: {g.abstained}")
+    raise Problem(422, "instruction-not-groundable", "The instruction names nothing the "
+                  "specification inspects", message,
+                  [{"field": "instruction", "message": g.abstained, "words": words}],
+                  extensions={"unexplained": words, "inspectable": grounder.inspectable(),
+                              "grounder": g.grounder, "lexicon": g.lexicon})
 
 
 @router.get("/v1/work-orders/{mes_order_id:path}", response_model=WorkOrderDetailPublic,

@@ -16,7 +16,7 @@ from app.domain.episode import events as ev
 from app.domain.episode.state import EpisodeState, evolve
 from app.domain.episode.steps import Decision, EpisodeContext, Steps
 from app.domain.metrology.scan import HeightMap
-from app.domain.scope import GroundingRejected, expand, validate_grounding
+from app.domain.scope import GroundingRejected, expand, validate_proposal
 
 __all__ = ["Decision", "EpisodeContext", "MissingScan", "decide"]
 
@@ -71,8 +71,15 @@ def decide(
 
 
 def _on_grounded(b: Steps, e: ev.InstructionGrounded, payload: dict, scan: object) -> None:
+    if e.abstained:
+        # the grounder could not account for the instruction; asking it again would read the
+        # same words the same way, so the episode ends here, before any motion
+        b.emit(ev.GroundingRejected(command_id=e.command_id, unknown=list(e.unexplained),
+                                    reason=f"grounding abstained: {e.abstained}"))
+        b.unresolve(f"grounding abstained: {e.abstained}")
+        return
     try:
-        concepts = validate_grounding(e.concepts, b.ix)
+        concepts, requirements = validate_proposal(e.concepts, e.requirements, b.ix)
     except GroundingRejected as exc:
         b.emit(
             ev.GroundingRejected(
@@ -84,8 +91,9 @@ def _on_grounded(b: Steps, e: ev.InstructionGrounded, payload: dict, scan: objec
         else:
             b.unresolve(f"grounding failed: {exc}")
         return
-    via = expand(b.ix, concepts)
-    b.emit(ev.ScopeGrounded(concepts=list(concepts), grounder=e.grounder))
+    via = expand(b.ix, concepts, requirements)
+    b.emit(ev.ScopeGrounded(concepts=list(concepts), grounder=e.grounder,
+                            requirements=list(requirements)))
     if b.state.method == "exhaustive":
         # The reusable per-part routine: acquire every registered requirement, report R-hat.
         every = {r.id: via.get(r.id, "exhaustive routine") for r in b.ix.spec.requirements}

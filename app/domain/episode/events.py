@@ -70,9 +70,23 @@ class _Outcome(_Input):
 
 
 class InstructionGrounded(_Outcome):
+    """A grounder's reading of the instruction: concepts and requirements of S, unvalidated.
+
+    The embedded grounder (embedded-v2) also records how it read every span (`explanation`:
+    span, character offsets, what it was read as, what it selects), the lexicon revision it
+    read with (`lexicon`, r<N>:<hash>, so replay re-reads with exactly that revision), and,
+    when it offers no scope, why (`abstained`) and the words it could not account for.
+    Events of older grounders carry only concepts and matched.
+    """
+
     grounder: str
     concepts: list[Any]  # unvalidated model output; checked against S by decide
     matched: dict[str, str] = Field(default_factory=dict)
+    requirements: list[Any] = Field(default_factory=list)  # leaf requirements selected directly
+    explanation: list[dict[str, Any]] = Field(default_factory=list)
+    lexicon: str | None = None
+    abstained: str | None = None
+    unexplained: list[str] = Field(default_factory=list)
 
 
 class LookObserved(_Outcome):
@@ -154,8 +168,11 @@ class GroundingRejected(Event):
 
 
 class ScopeGrounded(Event):
+    """The validated grounding: concepts of S, and requirements a grounder selected directly."""
+
     concepts: list[str]
     grounder: str
+    requirements: list[str] = Field(default_factory=list)
 
 
 class ScopeExpanded(Event):

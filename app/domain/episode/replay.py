@@ -10,6 +10,8 @@ from typing import Any
 from app.domain.episode import events as ev
 from app.domain.episode.decide import Decision, EpisodeContext, decide
 from app.domain.episode.state import EpisodeState, evolve
+from app.domain.grounding import embedded
+from app.domain.grounding.lexicon import Lexicon
 from app.domain.metrology.scan import HeightMap
 
 FLOAT_TOLERANCE = 1e-9
@@ -62,9 +64,13 @@ def same(a: Any, b: Any, path: str = "") -> str | None:
 
 def replay(
     ctx: EpisodeContext, recorded: Sequence[ev.Event],
-    load_scans: Callable[[ev.ScanAcquired], Sequence[HeightMap]]
+    load_scans: Callable[[ev.ScanAcquired], Sequence[HeightMap]],
+    load_lexicon: Callable[[str], Lexicon] | None = None,
 ) -> ReplayReport:
-    """Fold the recorded events; at every input, decide again and compare with what followed."""
+    """Fold the recorded events; at every input, decide again and compare with what followed.
+
+    With `load_lexicon` (a lexicon revision by its recorded label; LookupError when it is not
+    available), every embedded grounding is read again with the revision it pinned."""
     state = EpisodeState()
     divergences: list[Divergence] = []
     inputs = checked = 0
@@ -83,6 +89,8 @@ def replay(
             j += 1
         followed = recorded[i + 1 : j]
         inputs += 1
+        if isinstance(e, ev.InstructionGrounded) and state.order is not None and load_lexicon:
+            _regrounded(i + 1, ctx, e, state.order.instruction, load_lexicon, divergences)
         scans = load_scans(e) if isinstance(e, ev.ScanAcquired) else ()
         decided: Decision = decide(ctx, state, e, scans)
         checked += len(followed)
@@ -92,6 +100,31 @@ def replay(
             state = evolve(state, d)
         i = j
     return ReplayReport(len(recorded), inputs, checked, tuple(divergences), state)
+
+
+def _regrounded(version: int, ctx: EpisodeContext, e: ev.InstructionGrounded,
+                instruction: str, load_lexicon: Callable[[str], Lexicon],
+                out: list[Divergence]) -> None:
+    """An embedded grounding is itself a deterministic decision: read the instruction again
+    with the lexicon revision the event pinned and compare. (Older grounders' and remote
+    grounders' outputs are inputs, as recorded.)"""
+    if e.grounder != embedded.NAME or e.lexicon is None:
+        return
+    try:
+        lexicon = load_lexicon(e.lexicon)
+    except LookupError as exc:
+        out.append(Divergence(version, e.type_name(), f"cannot re-ground: {exc}"))
+        return
+    g = embedded.Grounder(ctx.index, lexicon).ground(instruction)
+    recorded = {"concepts": list(e.concepts), "requirements": list(e.requirements),
+                "explanation": list(e.explanation), "abstained": e.abstained,
+                "unexplained": list(e.unexplained)}
+    again = {"concepts": list(g.concepts), "requirements": list(g.requirements),
+             "explanation": [s.as_dict() for s in g.explanation], "abstained": g.abstained,
+             "unexplained": list(g.unexplained)}
+    diff = same(recorded, again, "grounding")
+    if diff:
+        out.append(Divergence(version, e.type_name(), f"re-grounded differently: {diff}"))
 
 
 def _compare(

@@ -1,0 +1,138 @@
+"""The embedded grounder (embedded-v2): compositional, explained, abstaining; its lexicon."""
+
+from __future__ import annotations
+
+import copy
+from pathlib import Path
+
+import pytest
+import yaml
+
+from app import lexicons
+from app.domain.grounding.embedded import Grounder
+from app.domain.grounding.lexicon import build, digest_of
+from app.domain.grounding.text import tokens
+from app.domain.scope import expand
+from app.domain.spec import SpecIndex, parse_specification
+
+SPECS = Path(__file__).resolve().parents[2] / "specs"
+
+
+def grounder(workpiece: str = "cube-l1") -> Grounder:
+    doc = yaml.safe_load((SPECS / f"{workpiece}.yaml").read_text(encoding="utf-8"))
+    return Grounder(SpecIndex(parse_specification(doc)), lexicons.load())
+
+
+def scope(text: str, workpiece: str = "cube-l1") -> set[str]:
+    g = grounder(workpiece)
+    out = g.ground(text)
+    assert out.abstained is None, out.abstained
+    return set(expand(g.ix, out.concepts, out.requirements))
+
+
+def test_warping_of_the_face_that_carries_the_bolt_holes_is_the_flatness_of_that_face() -> None:
+    # the case the vocabulary grounder released as PASS: it matched "bolt holes" only
+    g = grounder()
+    out = g.ground("Look for warping of the face that carries the bolt holes.")
+    assert set(expand(g.ix, out.concepts, out.requirements)) == {"A-FLAT"}
+    relation = [s for s in out.explanation if s.role == "region"]
+    assert relation and relation[0].targets == ("face_A",)
+    assert out.lexicon == lexicons.load().label
+
+
+@pytest.mark.parametrize("text", ["bolt hole number 3 diameter", "diameter of hole 3",
+                                  "What diameter is the third hole?", "hole #3 diameter"])
+def test_a_numbered_hole_narrows_to_that_hole(text: str) -> None:
+    assert scope(text) == {"H3-DIA"}
+
+
+def test_a_list_and_a_range_of_numbers_name_every_hole_in_them() -> None:
+    assert {"H3-DIA", "H4-DIA"} <= scope("Holes 3 and 4: size only.")
+    assert {"H1-DIA", "H2-DIA", "H3-DIA", "H4-DIA"} <= scope(
+        "the diameters of holes 1 through 4")
+
+
+@pytest.mark.parametrize("text, word", [
+    ("Please paint face A", "paint"),
+    ("weigh the part", "weigh"),
+    ("surface roughness of face A", "surface roughness"),
+    ("Check the thread in hole 3", "thread"),
+])
+def test_what_no_specification_inspects_is_refused_naming_it(text: str, word: str) -> None:
+    out = grounder().ground(text)
+    assert out.abstained is not None and word in out.abstained
+    assert word in out.unexplained
+    assert out.concepts == () and out.requirements == ()
+
+
+def test_an_unknown_word_makes_it_abstain_naming_the_word_instead_of_a_partial_scope() -> None:
+    out = grounder().ground("check the flurbishness of face A")
+    assert out.abstained is not None and out.unexplained == ("flurbishness",)
+    assert out.requirements == () and out.concepts == ()
+
+
+@pytest.mark.parametrize("text", ["", "   ", "\n\t", "?!"])
+def test_an_empty_instruction_abstains(text: str) -> None:
+    assert grounder().ground(text).abstained == "the instruction is empty"
+
+
+def test_a_typo_of_a_known_word_is_read_and_said_so_but_a_real_word_is_never_corrected() -> None:
+    out = grounder().ground("flatnes of face A")
+    assert set(expand(grounder().ix, out.concepts, out.requirements)) == {"A-FLAT"}
+    assert any("'flatnes' read as 'flatness'" in s.note for s in out.explanation)
+    # "roughness" is an English word one edit from nothing the lexicon knows as a target:
+    # it is not read as "roundness" (nor anything else)
+    assert grounder().ground("roughness of face A").abstained is not None
+
+
+def test_an_exclusion_never_narrows_the_scope() -> None:
+    got = scope("Everything except the flatness of face B.")
+    every = {r.id for r in grounder().ix.spec.requirements}
+    assert got == every
+
+
+def test_every_word_of_a_grounded_instruction_lies_in_an_explained_span() -> None:
+    text = "Hi team, please verify the depth of the bore and the flatness of face A. Thanks!"
+    out = grounder().ground(text)
+    assert out.abstained is None
+    for t in tokens(text):
+        if t.text.isalnum():
+            assert any(s.start <= t.start and t.end <= s.end for s in out.explanation), t.text
+    roles = {s.text.lower(): s.role for s in out.explanation}
+    assert roles["depth"] == "characteristic" and roles["flatness"] == "characteristic"
+    assert roles["please"] == "neutral"
+
+
+def test_grounding_is_deterministic() -> None:
+    text = "Is the bolt pattern face planar and are the bolt holes the right size?"
+    a, b = grounder().ground(text), grounder().ground(text)
+    assert a == b
+
+
+def test_the_shipped_lexicon_revisions_are_the_frozen_ones() -> None:
+    # a shipped revision is never edited: replay relies on its content hash
+    assert lexicons.shipped_revisions() == sorted(lexicons.SHIPPED)
+    for revision, digest in lexicons.SHIPPED.items():
+        assert lexicons.load(revision).digest == digest, f"r{revision} was edited"
+
+
+def test_a_lexicon_label_that_is_not_shipped_or_was_altered_is_refused() -> None:
+    newest = lexicons.load()
+    assert lexicons.load_label(newest.label) is newest
+    with pytest.raises(lexicons.LexiconUnavailable, match="not shipped"):
+        lexicons.load_label("r999:abcdef012345")
+    with pytest.raises(lexicons.LexiconUnavailable, match="not the 000000000000 recorded"):
+        lexicons.load_label(f"r{newest.revision}:000000000000")
+    with pytest.raises(lexicons.LexiconUnavailable, match="not a lexicon revision label"):
+        lexicons.load_label("embedded")
+
+
+def test_a_lexicon_document_hash_changes_with_any_word() -> None:
+    path = lexicons.FOLDER / "r1.yaml"
+    document = yaml.safe_load(path.read_text(encoding="utf-8"))
+    edited = copy.deepcopy(document)
+    edited["neutral"].append("zebra")
+    assert digest_of(edited) != digest_of(document)
+    assert build(edited).digest == digest_of(edited)
+    with pytest.raises(ValueError, match="frame-lexicon/1"):
+        build({**document, "schema": "frame-lexicon/0"})
