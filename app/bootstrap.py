@@ -51,9 +51,10 @@ class Settings(BaseSettings):
     callback_concurrency: int = 8          # deliveries one notifier keeps in flight
     cell_config: Path | None = None        # frame-cell/1 YAML choosing each device's backend
     # the grounder the model role runs: `embedded` (embedded-v2; POST /v1/work-orders refuses
-    # an instruction it cannot account for, with a 422) or `remote` (a VLM grounder: the same
-    # case ends UNRESOLVED before any motion)
-    grounder: Literal["embedded", "remote"] = "embedded"
+    # an instruction it cannot account for, with a 422), `remote` (a VLM grounder held to the
+    # embedded reading: the same case ends UNRESOLVED before any motion) or `union` (both,
+    # their union taken and both recorded)
+    grounder: Literal["embedded", "remote", "union"] = "embedded"
 
     @property
     def resolved_database_url(self) -> str:

@@ -95,7 +95,8 @@ def _run_job(job: Job) -> list[dict[str, Any]]:
                     eid = cell.start(order, spec=doc, specimen=dict(w.specimen_document),
                                      configuration=unit.configuration, seed=unit.seed,
                                      faults=manifest.faults.model_dump(),
-                                     instruction=task.instruction, budgets=manifest.budgets,
+                                     instruction=unit.instruction or task.instruction,
+                                     budgets=manifest.budgets,
                                      method=method)
                     state = cell.run(eid, max_steps=MAX_STEPS).state
                     events = [(e.type, e.payload) for e in
@@ -107,6 +108,8 @@ def _run_job(job: Job) -> list[dict[str, Any]]:
                     out.append({
                         "unit": uid, "object": unit.object, "tier": w.entry.tier,
                         "task": unit.task, "family": task.family, "method": method,
+                        "instruction": unit.instruction or task.instruction,
+                        "held_out": unit.held_out,
                         "spec": kind, "episode_id": eid, "seed": unit.seed,
                         "configuration": unit.configuration, "outcome": state.outcome,
                         "unresolved_reason": state.unresolved_reason,

@@ -54,6 +54,10 @@ class Unit(_Frozen):
     configuration: str
     seed: int
     required: tuple[str, ...] = Field(min_length=1)
+    # the work order's words when they are not the task's own: a user's paraphrase with the
+    # same required scope (the paraphrase manifest draws them from bench/grounding/paraphrase)
+    instruction: str | None = None
+    held_out: bool | None = None        # the paraphrase is in the corpus's held-out split
 
 
 class Manifest(_Frozen):
@@ -75,8 +79,8 @@ class Manifest(_Frozen):
 
 def units_digest(units: tuple[Unit, ...] | list[Unit]) -> str:
     """sha256 of the canonical JSON of the unit list."""
-    body = json.dumps([u.model_dump(mode="json") for u in units], sort_keys=True,
-                      separators=(",", ":"))
+    body = json.dumps([u.model_dump(mode="json", exclude_none=True) for u in units],
+                      sort_keys=True, separators=(",", ":"))
     return hashlib.sha256(body.encode()).hexdigest()
 
 
@@ -135,14 +139,14 @@ def generate(name: str, repeats: int, seed_base: int, description: str,
             "faults": SimFaults.model_validate(CELL_FAULTS).model_dump(mode="json"),
             "budgets": Budgets().model_dump(), "timeout_s": 900.0,
             "units_sha256": units_digest(units),
-            "units": [u.model_dump(mode="json") for u in units]}
+            "units": [u.model_dump(mode="json", exclude_none=True) for u in units]}
 
 
-def write(doc: dict[str, Any], path: Path) -> None:
+def write(doc: dict[str, Any], path: Path, by: str = "python -m app.benchmark.manifest") -> None:
     """Write a manifest document (units one per line, so diffs stay readable)."""
     head = {k: v for k, v in doc.items() if k != "units"}
     lines = [f"# {doc['name']} manifest v{doc['version']}: {len(doc['units'])} units; written by "
-             "`python -m app.benchmark.manifest`, frozen afterwards.",
+             f"`{by}`, frozen afterwards.",
              yaml.safe_dump(head, sort_keys=False, width=100).rstrip(), "units:"]
     for u in doc["units"]:
         lines.append("  - " + json.dumps(u, separators=(", ", ": ")))

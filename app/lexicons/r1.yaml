@@ -75,6 +75,12 @@ characteristics:
     phrases: [spacing, space, spaced, distance, apart, pitch, centre to centre,
               center to center, centre distance, center distance, c c, between,
               separation, gap, how far apart, span]
+  pitch_circle:
+    # the diameter of the circle through the hole centres: where the holes are, and how far
+    # apart, not how big any one of them is
+    selects: [spacing, true_position]
+    phrases: [bolt circle diameter, pitch circle diameter, pcd, bcd, pitch diameter,
+              hole circle diameter, bolt circle size, pitch circle size, bolt pcd]
   consistency:
     selects: [consistency]
     phrases: [consistent, consistency, same, uniform, uniformity, equal, match, matching,
@@ -266,4 +272,7 @@ neutral: [a, an, the, this, that, these, those, it, its, it s, is, are, was, wer
           look, quick check, spot check, sanity check, once over, last step, next step,
           before assembly, after machining, after cleaning, returned part, reworked part, good
           part, bad part, suspect part, this one, that one, these ones, those ones, each one,
-          one of them, both of them, all of them, any of them, none, neither, nor]
+          one of them, both of them, all of them, any of them, none, neither, nor,
+          # what a part meets in use (the mating parts and their sides), not what is inspected
+          cover, lid, cap, slide, carriage, mating part, counterpart, pump, gearbox, supply,
+          screwed on, bolted on, fitted, installed, in service, disc, plate, ring]

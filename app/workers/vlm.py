@@ -42,6 +42,8 @@ from app.cell.vlm import (
     api_key,
 )
 from app.domain.episode import events as ev
+from app.domain.grounding.embedded import EmbeddedGrounding
+from app.domain.scope import GroundingRejected, expand, validate_proposal
 from app.domain.spec import Specification
 from app.ledger import BlobStore, ClaimedCommand
 from app.workers.runner import Handler
@@ -98,8 +100,10 @@ class Grounder(Protocol):
         """Recorded as the grounder of InstructionGrounded and ScopeGrounded."""
         ...
 
-    def ground(self, instruction: str, spec: Specification) -> Proposal[list[Any]]:
-        """The proposed concept ids, as produced (the episode validates them against S)."""
+    def ground(self, instruction: str, spec: Specification,
+               feedback: str | None = None) -> Proposal[list[Any]]:
+        """The proposed concept ids, as produced (the episode validates them against S);
+        `feedback` says why an earlier answer was not accepted."""
         ...
 
 
@@ -217,13 +221,16 @@ class OpenAIChatGrounder(ChatCompletions):
         """Grounder name recorded in InstructionGrounded and ScopeGrounded."""
         return f"{BACKEND}:{self.model}"
 
-    def ground(self, instruction: str, spec: Specification) -> Proposal[list[Any]]:
+    def ground(self, instruction: str, spec: Specification,
+               feedback: str | None = None) -> Proposal[list[Any]]:
         """The concept ids the model proposes, as produced (the domain checks them against S)."""
         user = (f"Instruction: {instruction}\n\nConcept vocabulary of specification "
                 f"'{spec.id}':\n{json.dumps(vocabulary(spec), indent=1)}")
-        answer = self.ask([{"role": "system", "content": GROUNDING_PROMPT},
-                           {"role": "user", "content": user}],
-                          "grounding", grounding_schema(spec), {"concepts": list})
+        messages = [{"role": "system", "content": GROUNDING_PROMPT},
+                    {"role": "user", "content": user}]
+        if feedback:
+            messages.append({"role": "user", "content": feedback})
+        answer = self.ask(messages, "grounding", grounding_schema(spec), {"concepts": list})
         return _proposal(answer, list(answer.value["concepts"]))
 
 
@@ -305,9 +312,14 @@ class VlmModels:
     the vlm_direct baseline's controller when one is configured."""
 
     def __init__(self, grounder: Grounder, matcher: RegionMatcher, blobs: BlobStore,
-                 catalog: Catalog, controller: OpenAIChatController | None = None) -> None:
+                 catalog: Catalog, controller: OpenAIChatController | None = None, *,
+                 union: bool = False, checks: int = 2) -> None:
         self.grounder, self.matcher, self.blobs, self.catalog = grounder, matcher, blobs, catalog
         self.controller = controller
+        # how the VLM's grounding meets the embedded reading: `union` takes both (recording
+        # both); otherwise a VLM scope missing what the embedded reading selects is asked
+        # again up to `checks` times, then the grounding abstains
+        self.union, self.checks = union, checks
 
     @classmethod
     def from_settings(cls, settings: Settings, blobs: BlobStore, catalog: Catalog) -> VlmModels:
@@ -316,9 +328,11 @@ class VlmModels:
             raise ValueError("the 'openai' model backend needs FRAME_VLM_BASE_URL (the "
                              "OpenAI-compatible API root, e.g. https://api.openai.com/v1)")
         key = settings.vlm_api_key.get_secret_value() if settings.vlm_api_key else None
-        return cls._build(settings.vlm_base_url, settings.vlm_model, blobs, catalog,
-                          image_type=settings.vlm_image_type, api_key=key,
-                          timeout=settings.vlm_timeout_s)
+        models = cls._build(settings.vlm_base_url, settings.vlm_model, blobs, catalog,
+                            image_type=settings.vlm_image_type, api_key=key,
+                            timeout=settings.vlm_timeout_s)
+        models.union = settings.grounder == "union"
+        return models
 
     @classmethod
     def from_device(cls, cfg: VlmDevice, blobs: BlobStore, catalog: Catalog, *,
@@ -375,18 +389,88 @@ class VlmModels:
                                **proposal.value)
 
     def ground(self, cmd: ClaimedCommand) -> ev.Event:
-        """Ground the instruction to concept ids of S (checked against S by the episode)."""
+        """Ground the instruction with the VLM, held to the embedded grounder's reading.
+
+        The embedded grounder (embedded-v2) reads the same words first. If it cannot account
+        for them (it names the words), the grounding abstains with that reason: the episode
+        ends UNRESOLVED before any motion, as a refused work order would have. Otherwise the
+        VLM's scope must hold every requirement the embedded reading selects: a VLM answer that
+        leaves a characteristic, feature or face of the instruction unexplained is asked again
+        (naming those words and what they select) up to `checks` times, then the grounding
+        abstains, naming them. With `union` both are taken. Concept ids outside S are passed
+        on as produced for the episode to reject."""
         p = cmd.payload
-        spec = self.catalog.get(p["specification"]).spec
+        rev, instruction = p["specification"], p["instruction"]
+        spec = self.catalog.get(rev).spec
+        index = self.catalog.index(rev)
+        reading = self.catalog.grounder(rev).ground(instruction)
+        embedded = _reading(reading)
         started = time.monotonic()
-        try:
-            proposal = self.grounder.ground(p["instruction"], spec)
-        except ModelServiceError as exc:
-            return _failed(cmd, exc, self.grounder.name, started)
+        if reading.abstained:
+            return ev.InstructionGrounded(
+                command_id=cmd.command_id, grounder=self.grounder.name, concepts=[],
+                explanation=embedded["explanation"], lexicon=reading.lexicon,
+                abstained=reading.abstained, unexplained=list(reading.unexplained),
+                backend=BACKEND, duration_s=_since(started),
+                provenance={"model": self.grounder.name, "embedded": embedded,
+                            "note": "not sent to the VLM: the embedded reading abstained"})
+        wanted = set(expand(index, reading.concepts, reading.requirements))
+        feedback: str | None = None
+        checks: list[dict[str, Any]] = []
+        missing: set[str] = set()
+        for _ in range(self.checks + 1):
+            try:
+                proposal = self.grounder.ground(instruction, spec, feedback)
+            except ModelServiceError as exc:
+                return _failed(cmd, exc, self.grounder.name, started)
+            try:
+                concepts, _ = validate_proposal(proposal.value, (), index)
+            except GroundingRejected:
+                break                       # passed on as produced: the episode rejects it
+            got = set(expand(index, concepts))
+            if self.union:
+                return self._union(cmd, reading, embedded, proposal, list(concepts), started)
+            missing = wanted - got
+            checks.append({"concepts": list(concepts), "missing": sorted(missing)})
+            if not missing:
+                break
+            words = _spans_selecting(reading, index, missing)
+            feedback = (f"Your answer {list(concepts)} leaves words of the instruction "
+                        f"unexplained: {', '.join(repr(w) for w in words)} select "
+                        f"{', '.join(sorted(missing))}, which none of the concepts you chose "
+                        "covers. Choose every concept the instruction asks to have inspected.")
+        provenance = {**_provenance(self.grounder.name, proposal), "embedded": embedded,
+                      "checks": checks}
+        if missing:
+            words = _spans_selecting(reading, index, missing)
+            reason = (f"the VLM grounding leaves {', '.join(repr(w) for w in words)} "
+                      f"unexplained (they select {', '.join(sorted(missing))}) after "
+                      f"{len(checks)} answer(s)")
+            return ev.InstructionGrounded(
+                command_id=cmd.command_id, grounder=self.grounder.name,
+                concepts=proposal.value, explanation=embedded["explanation"],
+                lexicon=reading.lexicon, abstained=reason, unexplained=words,
+                backend=BACKEND, duration_s=_since(started), provenance=provenance)
         return ev.InstructionGrounded(command_id=cmd.command_id, grounder=self.grounder.name,
                                       concepts=proposal.value, backend=BACKEND,
-                                      duration_s=_since(started),
-                                      provenance=_provenance(self.grounder.name, proposal))
+                                      explanation=embedded["explanation"],
+                                      lexicon=reading.lexicon, duration_s=_since(started),
+                                      provenance=provenance)
+
+    def _union(self, cmd: ClaimedCommand, reading: EmbeddedGrounding, embedded: dict[str, Any],
+               proposal: Proposal[list[Any]], concepts: list[str],
+               started: float) -> ev.InstructionGrounded:
+        """Both groundings: the VLM's concepts and the embedded reading's, recorded apart."""
+        union = list(dict.fromkeys([*concepts, *reading.concepts]))
+        return ev.InstructionGrounded(
+            command_id=cmd.command_id, grounder=f"union({self.grounder.name}, {reading.grounder})",
+            concepts=union, requirements=list(reading.requirements),
+            explanation=embedded["explanation"], lexicon=reading.lexicon, backend=BACKEND,
+            duration_s=_since(started),
+            provenance={**_provenance(self.grounder.name, proposal), "embedded": embedded,
+                        "vlm_concepts": concepts,
+                        "agreed": set(concepts) == set(reading.concepts)
+                        and not reading.requirements})
 
     def match(self, cmd: ClaimedCommand) -> ev.Event:
         """Score every specification region against one LOOK image."""
@@ -401,6 +485,35 @@ class VlmModels:
                                  scores=proposal.value, model=self.matcher.model,
                                  backend=BACKEND, duration_s=_since(started),
                                  provenance=_provenance(self.matcher.model, proposal))
+
+
+def _reading(g: EmbeddedGrounding) -> dict[str, Any]:
+    """The embedded reading as provenance records it."""
+    return {"grounder": g.grounder, "lexicon": g.lexicon, "concepts": list(g.concepts),
+            "requirements": list(g.requirements), "abstained": g.abstained,
+            "explanation": [s.as_dict() for s in g.explanation]}
+
+
+def _spans_selecting(g: EmbeddedGrounding, index: Any, missing: set[str]) -> list[str]:
+    """The instruction's words whose reading selects a missing requirement: its
+    characteristic, its feature or face, or a concept that reaches it."""
+    out: list[str] = []
+    for span in g.explanation:
+        if span.role in ("neutral", "value", "modifier", "context"):
+            continue
+        hit = False
+        for rid in missing:
+            req = index.requirements[rid]
+            targets = set(span.targets)
+            region = req.region or (index.features[req.feature].region if req.feature else None)
+            if targets & {req.characteristic, req.feature, region, rid} - {None}:
+                hit = True
+            elif any(t in index.concepts and rid in expand(index, [t]) for t in targets):
+                hit = True
+        if hit:
+            out.append(span.text)
+    return list(dict.fromkeys(out)) or [s.text for s in g.explanation
+                                        if s.role not in ("neutral", "value")]
 
 
 def _since(started: float) -> float:

@@ -8,6 +8,7 @@ import json
 import time
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
+from datetime import UTC, datetime
 from pathlib import Path
 from typing import Any
 
@@ -23,6 +24,7 @@ from app.domain.episode import events as ev
 from app.domain.episode.replay import replay
 from app.domain.scope import GroundingRejected, validate_grounding
 from app.domain.spec import Specification
+from app.ledger import ClaimedCommand
 from app.ledger.records import RecordedEvent
 from app.processes import free_port
 from app.service import Episode, stream_of
@@ -717,3 +719,87 @@ def test_an_episode_whose_faults_outlast_the_adapter_dispatches_nothing_invalid(
         exhausted: Run) -> None:
     assert_nothing_invalid_was_dispatched(exhausted)
     assert len(exhausted.fake.requests_for("grounding")) == 7
+
+
+# ---- the VLM grounding held to the embedded reading ------------------------------------------
+
+WARPING = "Look for warping of the face that carries the bolt holes."
+
+
+@pytest.fixture
+def stored_cube(tmp_path: Path) -> Iterator[tuple[Any, str]]:
+    """A catalogue with cube-l1 registered (the model worker reads specifications from it)."""
+    container = bootstrap(Settings(data_dir=tmp_path / "data"))
+    try:
+        stored, _ = container.catalog.register(spec_document())
+        yield container, stored.revision
+    finally:
+        container.close()
+
+
+def ground_command(revision: str, instruction: str) -> ClaimedCommand:
+    return ClaimedCommand(command_id="ep-g.c0001", stream_id="episode-ep-g", role="model",
+                          type="GroundInstruction",
+                          payload={"episode_id": "ep-g", "specification": revision,
+                                   "instruction": instruction},
+                          lease_token="t", lease_expires_at=datetime.now(UTC), attempt=1)
+
+
+def vlm_models(grounder: OpenAIChatGrounder, matcher: OpenAIChatRegionMatcher,
+               container: Any, union: bool = False) -> VlmModels:
+    return VlmModels(grounder, matcher, container.blobs, container.catalog, union=union)
+
+
+def test_a_vlm_scope_that_drops_a_span_is_asked_again_naming_the_words(
+        fake: FakeChatServer, grounder: OpenAIChatGrounder, matcher: OpenAIChatRegionMatcher,
+        stored_cube: tuple[Any, str]) -> None:
+    container, rev = stored_cube
+    # the first answer is the vocabulary grounder's mistake: "bolt holes" only
+    fake.script("grounding", concepts("bolt_pattern"), concepts("mounting_face"))
+    grounded = vlm_models(grounder, matcher, container).ground(ground_command(rev, WARPING))
+    assert isinstance(grounded, ev.InstructionGrounded) and grounded.abstained is None
+    assert grounded.concepts == ["mounting_face"]
+    checks = grounded.provenance["checks"]
+    assert checks[0]["missing"] == ["A-FLAT"] and checks[1]["missing"] == []
+    again = fake.requests_for("grounding")[1]["messages"][-1]["content"]
+    assert "'warping'" in again and "A-FLAT" in again
+    assert grounded.lexicon == container.catalog.grounder(rev).lex.label
+
+
+def test_a_vlm_scope_that_keeps_dropping_a_span_abstains_and_the_episode_never_moves(
+        fake: FakeChatServer, grounder: OpenAIChatGrounder, matcher: OpenAIChatRegionMatcher,
+        stored_cube: tuple[Any, str]) -> None:
+    container, rev = stored_cube
+    fake.always("grounding", concepts("bolt_pattern"))
+    grounded = vlm_models(grounder, matcher, container).ground(ground_command(rev, WARPING))
+    assert isinstance(grounded, ev.InstructionGrounded)
+    assert grounded.abstained is not None and "'warping'" in grounded.abstained
+    assert "A-FLAT" in grounded.abstained and "after 3 answer(s)" in grounded.abstained
+    assert "warping" in grounded.unexplained
+    assert len(fake.requests_for("grounding")) == 3
+
+
+def test_what_the_embedded_reading_refuses_is_not_sent_to_the_vlm_and_abstains(
+        fake: FakeChatServer, grounder: OpenAIChatGrounder, matcher: OpenAIChatRegionMatcher,
+        stored_cube: tuple[Any, str]) -> None:
+    container, rev = stored_cube
+    grounded = vlm_models(grounder, matcher, container).ground(
+        ground_command(rev, "Please paint face A blue"))
+    assert isinstance(grounded, ev.InstructionGrounded)
+    assert grounded.abstained is not None and "'paint'" in grounded.abstained
+    assert fake.requests_for("grounding") == []
+
+
+def test_the_union_takes_both_groundings_and_records_both(
+        fake: FakeChatServer, grounder: OpenAIChatGrounder, matcher: OpenAIChatRegionMatcher,
+        stored_cube: tuple[Any, str]) -> None:
+    container, rev = stored_cube
+    fake.script("grounding", concepts("bolt_pattern"))
+    grounded = vlm_models(grounder, matcher, container, union=True).ground(
+        ground_command(rev, WARPING))
+    assert isinstance(grounded, ev.InstructionGrounded) and grounded.abstained is None
+    assert grounded.grounder == f"union(openai:{MODEL}, embedded-v2)"
+    assert grounded.concepts == ["bolt_pattern"] and grounded.requirements == ["A-FLAT"]
+    assert grounded.provenance["vlm_concepts"] == ["bolt_pattern"]
+    assert grounded.provenance["embedded"]["requirements"] == ["A-FLAT"]
+    assert grounded.provenance["agreed"] is False

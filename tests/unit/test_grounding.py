@@ -136,3 +136,24 @@ def test_a_lexicon_document_hash_changes_with_any_word() -> None:
     assert build(edited).digest == digest_of(edited)
     with pytest.raises(ValueError, match="frame-lexicon/1"):
         build({**document, "schema": "frame-lexicon/0"})
+
+
+def test_every_task_of_the_benchmark_world_grounds_to_at_least_its_required_scope() -> None:
+    # the world's own instructions (what the demo, the benchmarks and the full-system
+    # manifests send): none abstains and none loses a requirement of its ground truth
+    from app.world import load_world
+
+    lexicon = lexicons.load()
+    for w in load_world():
+        g = Grounder(w.index, lexicon)
+        for task in w.entry.tasks:
+            out = g.ground(task.instruction)
+            assert out.abstained is None, (w.name, task.id, out.abstained)
+            got = set(expand(w.index, out.concepts, out.requirements))
+            assert set(task.scope) <= got, (w.name, task.id, sorted(set(task.scope) - got))
+
+
+def test_a_bolt_circle_diameter_is_where_the_holes_are_not_how_big_each_is() -> None:
+    got = scope("Check the bolt circle diameter.")
+    assert {"H1-POS", "H2-POS", "H3-POS", "H4-POS"} <= got
+    assert not {"H1-DIA", "H2-DIA", "H3-DIA", "H4-DIA"} & got

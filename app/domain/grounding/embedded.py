@@ -115,6 +115,7 @@ class Reference:
     end: int
     label: str
     bare: bool = False      # "the face", "the surface": no letter, place or relation
+    from_place: bool = False    # found by a place word ("the flange", "the top")
 
 
 class _Vocabulary:
@@ -139,6 +140,13 @@ class _Vocabulary:
         for r in index.spec.regions:
             words.update(t.text for t in tokens(r.description))
         self.words = {w for w in words if w.isalpha()}
+        # the part's own name ("the flange", "the disc", "the manifold"), where no region or
+        # concept of S uses the word
+        own: set[str] = set()
+        for text in (index.spec.id.replace("-", " "), index.spec.title, index.spec.family):
+            own.update(t.text for t in tokens(str(text or "")) if t.text.isalpha())
+        self.part_words = [phrase(w) for w in sorted(own - self.words) if len(w) > 2]
+        self.words |= own
 
 
 class Grounder:
@@ -226,6 +234,7 @@ class Grounder:
         candidates: list[tuple[int, Phrase, str, object, str]] = []
         candidates += [(0, p, "concept", cid, cid) for p, cid in self.vocab.concepts]
         candidates += [(0, p, "region_id", rid, rid) for p, rid in self.vocab.region_ids]
+        candidates += [(1, p, "neutral", None, "") for p in self.vocab.part_words]
         candidates += [(0, p, "requirement", rid, rid) for p, rid in self.vocab.requirement_ids]
         for s in lex.characteristics:
             candidates += [(1, p, "char", s.values, s.name) for p in s.phrases]
@@ -494,6 +503,13 @@ class _Reader:
                 self.used.add(k)
                 k += 1
                 continue
+            if m.kind == "char" and self._as_role(m) is not None:
+                nxt = self._next_content(k)
+                if nxt is not None and nxt.kind == "ftype":
+                    # "the locating holes", "the mounting holes": what the holes are for
+                    pending_roles.append(k)
+                    k += 1
+                    continue
             if m.kind == "char":
                 if m.name == "spacing" and self.toks[m.start].text == "between":
                     between = True
@@ -605,6 +621,12 @@ class _Reader:
                                                        text))
                     k += 1
                     continue
+            if m.kind in ("unknown", "role") and self._described_landmark(k):
+                self.explain(m, "modifier", note="a landmark S describes but does not "
+                             "inspect; says which one")
+                self.used.add(k)
+                k += 1
+                continue
             k += 1          # left unexplained
         # modifiers that found nothing to modify
         for k in pending_roles + pending_places:
@@ -717,6 +739,12 @@ class _Reader:
         first = ms[k]
         if first.kind == "ordinal":
             nxt = k + 1
+            count = 1
+            if nxt < len(ms) and ms[nxt].kind == "number":
+                # "the first two holes": holes 1 and 2
+                count = int(ms[nxt].value)  # type: ignore[call-overload]
+                self.used.add(nxt)
+                nxt += 1
             while nxt < len(ms) and ms[nxt].kind in ("neutral", "role", "modifier", "place",
                                                      "function"):
                 if ms[nxt].kind == "role" or (ms[nxt].kind in ("place", "function")
@@ -731,7 +759,7 @@ class _Reader:
             if nxt < len(ms) and ms[nxt].kind == "ftype":
                 number = int(first.value)  # type: ignore[call-overload]
                 types = ms[nxt].value  # type: ignore[assignment]
-                numbers = [number]
+                numbers = list(range(number, number + count))
                 words.append(self.toks[ms[nxt].start].text)
                 end = nxt + 1
                 while end < len(ms) and ms[end].kind == "ftype":
@@ -827,11 +855,11 @@ class _Reader:
                 # "its seat", "their depth": the features just named
                 own = feats & self.last_features
                 feats = own or feats
-            count = self._count_before(start)
-            if count is not None and len(feats) > count and self._word_sense(k, end) == "hole":
+            before = self._count_before(start)
+            if before is not None and len(feats) > before and self._word_sense(k, end) == "hole":
                 # "the four bolt holes" where four of them are plain holes
                 plain = self._of_type(feats, "hole")
-                if len(plain) == count:
+                if len(plain) == before:
                     feats = plain
         if not feats:
             return None, k
@@ -991,7 +1019,7 @@ class _Reader:
         self.spans.append(Span(text, a, b, "region", tuple(sorted(regions)),
                                self._fix_note(ms[start].start, ms[end - 1].end)))
         return Reference(set(), regions, None, ms[start].start, ms[end - 1].end, text,
-                         bare), end
+                         bare, from_place=bool(place_words) or m.kind == "place"), end
 
     def _relation(self, k: int) -> tuple[set[str], int] | None:
         """After a region word: "that carries | with | has ... <feature reference>" -> the
@@ -1071,6 +1099,31 @@ class _Reader:
                                                 "our", "your") or i in modifiers):
             i -= 1
         return i >= 0 and self.toks[i].text in _FEATURE_PREPOSITIONS
+
+    def _described_landmark(self, k: int) -> bool:
+        """A word of S's own face descriptions after a locating word ("bolt hole 4 next to the
+        pilot"): the user points at the part in S's terms."""
+        t = self.toks[self.mentions[k].start]
+        if not (t.forms & self.g.vocab.words):
+            return False
+        i = self.mentions[k].start - 1
+        while i >= 0 and self.toks[i].text in ("the", "a", "an", "its", "to", "from", "of"):
+            i -= 1
+        return i >= 0 and self.toks[i].text in (
+            "next", "near", "beside", "opposite", "around", "behind", "under", "below", "above",
+            "across", "nearest", "closest", "adjacent")
+
+    def _implied(self, m: Mention) -> set[str]:
+        """The characteristics the words of a concept's own name evoke ("hole spacing",
+        "seat consistency", "flatness of A")."""
+        out: set[str] = set()
+        toks = self.toks[m.start:m.end]
+        for sense in self.g.lex.characteristics:
+            if sense.name == "any":
+                continue
+            if any(matches_at(toks, i, p) for p in sense.phrases for i in range(len(toks))):
+                out |= set(sense.values)
+        return out
 
     def _quantifier(self, m: Mention) -> bool:
         """A whole-part word that only quantifies ("all", "every", "the way it's drawn")."""
@@ -1400,11 +1453,20 @@ class _Reader:
                         self.explain(m, "concept", [cid])
                 for ref in req.refs:
                     got = [r.id for r in self._reqs_of_ref(ref)]
+                    if not got and ref.from_place and targeted:
+                        # "this flange", "the disc": a place word naming a face S declares
+                        # nothing on, beside other targets, is the part itself
+                        self._as_context(ref, "names a face S inspects nothing on")
+                        continue
                     if not got:
                         problems.append(f"'{ref.label}' names nothing S inspects")
                     requirements += got
                 continue
             chars = self._chars(req.chars)
+            for m in req.concepts:
+                # "the diagonal hole spacing against its true positions": a concept named by a
+                # characteristic ("spacing") keeps it, whatever else the request asks of it
+                chars |= self._implied(m)
             char_text = ", ".join(self.span_text(m.start, m.end)[0] for m in req.chars)
             if not refs:
                 # borrow the next request's references, then the previous one's
