@@ -143,14 +143,17 @@ def test_every_task_of_the_benchmark_world_grounds_to_at_least_its_required_scop
     # manifests send): none abstains and none loses a requirement of its ground truth
     from app.world import load_world
 
+    # and as the reference-PASS and reference-FAIL specifications of each task word them (a
+    # FAIL specification titled after the requirement it fails once made "dents" neutral)
     lexicon = lexicons.load()
     for w in load_world():
-        g = Grounder(w.index, lexicon)
         for task in w.entry.tasks:
-            out = g.ground(task.instruction)
-            assert out.abstained is None, (w.name, task.id, out.abstained)
-            got = set(expand(w.index, out.concepts, out.requirements))
-            assert set(task.scope) <= got, (w.name, task.id, sorted(set(task.scope) - got))
+            for doc in w.pair(task.id):
+                index = SpecIndex(parse_specification(doc))
+                out = Grounder(index, lexicon).ground(task.instruction)
+                assert out.abstained is None, (w.name, task.id, out.abstained)
+                got = set(expand(index, out.concepts, out.requirements))
+                assert set(task.scope) <= got, (w.name, task.id, sorted(set(task.scope) - got))
 
 
 def test_a_bolt_circle_diameter_is_where_the_holes_are_not_how_big_each_is() -> None:

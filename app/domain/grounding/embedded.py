@@ -158,6 +158,9 @@ class Grounder:
         self.vocab = _Vocabulary(self.ix)
         self._known = self.lex.vocabulary() | self.vocab.words
         self._typo_pool = sorted(w for w in self._known if len(w) >= 4)
+        neutral = {w for p in self.lex.neutral for w in p.words}
+        self._domain_forms = frozenset(f for w in self.lex.vocabulary() - neutral
+                                       for f in forms_of(w))
         self._region_forms = {r.id: self._forms_of_region(r.id) for r in self.ix.spec.regions}
         self._reqs = self.ix.spec.requirements
         self._constituent_features = {r.id: self._features_of(r) for r in self._reqs}
@@ -234,7 +237,10 @@ class Grounder:
         candidates: list[tuple[int, Phrase, str, object, str]] = []
         candidates += [(0, p, "concept", cid, cid) for p, cid in self.vocab.concepts]
         candidates += [(0, p, "region_id", rid, rid) for p, rid in self.vocab.region_ids]
-        candidates += [(1, p, "neutral", None, "") for p in self.vocab.part_words]
+        # the part's own name, where the word means nothing else to the lexicon (a FAIL
+        # specification titled "... dent limit tightened" must not make "dents" neutral)
+        candidates += [(4, p, "neutral", None, "") for p in self.vocab.part_words
+                       if not (p.forms[0] & self._domain_forms)]
         candidates += [(0, p, "requirement", rid, rid) for p, rid in self.vocab.requirement_ids]
         for s in lex.characteristics:
             candidates += [(1, p, "char", s.values, s.name) for p in s.phrases]
