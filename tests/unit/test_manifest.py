@@ -61,3 +61,20 @@ def test_a_unit_the_world_cannot_run_is_named(tmp_path: Path, field: str, value:
 
     with pytest.raises(ManifestError, match=message):
         load_manifest(_copy(tmp_path, edit), WORLD)
+
+
+def test_the_paraphrase_manifest_asks_world_tasks_in_the_corpus_words() -> None:
+    # frozen like the others; every unit's words are a corpus instruction whose minimum scope
+    # is the task's R*, and the held-out ones are marked as the corpus splits them
+    from bench.grounding.paraphrase.__main__ import corpus, minimum_scope
+
+    m = load_manifest(MANIFESTS / "paraphrase.yaml", WORLD)
+    assert m.methods == ("frame",) and len(m.units) >= 100
+    cases = {(c.workpiece, c.text): c for c in corpus()}
+    tasks = {(w.name, t.id): t for w in WORLD for t in w.entry.tasks}
+    for u in m.units:
+        case = cases[(u.object, u.instruction)]
+        assert u.instruction != tasks[(u.object, u.task)].instruction
+        assert set(minimum_scope(case)) == set(u.required)
+        assert u.held_out == case.held_out
+    assert 0 < sum(1 for u in m.units if u.held_out) < len(m.units)
