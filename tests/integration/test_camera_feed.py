@@ -169,7 +169,10 @@ def test_the_feed_serves_many_connections_and_drops_a_bad_request(scene: Scene,
 def cell_yaml(folder: Path, arm: FakeXArm, policy: OpenPiServer) -> Path:
     """specs/cells/sim.yaml with the robot role on real devices: xArm, RealSense, openpi."""
     doc = yaml.safe_load(SIM_CELL.read_text(encoding="utf-8"))
-    camera = {"backend": "realsense", "width": W, "height": H, "fps": FPS}
+    # the feed is a stream from this process to the worker's: a generous capture deadline,
+    # so a busy host's scheduling never reads as a camera that sent nothing
+    camera = {"backend": "realsense", "width": W, "height": H, "fps": FPS,
+              "capture_timeout_s": 20.0}
     doc["devices"].update(
         manipulator={**doc["devices"]["manipulator"], "backend": "xarm", "host": arm.host,
                      "connect_timeout_s": 2.0},

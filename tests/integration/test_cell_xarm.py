@@ -103,8 +103,22 @@ def test_move_to_waits_until_the_pose_is_reached(arm: XArm, fake: FakeXArm) -> N
     assert reached.roll == pytest.approx(180.0, abs=0.01)
 
 
-def test_the_fake_remembers_where_the_arm_was_for_a_sensor_model(arm: XArm,
-                                                                  fake: FakeXArm) -> None:
+@pytest.fixture
+def still() -> Iterator[tuple[XArm, FakeXArm]]:
+    """A fresh controller and arm, at rest: no earlier test's motion (or the stop of one
+    that failed) is still under way, in whatever order the tests run."""
+    with FakeXArm(time_factor=TIME_FACTOR) as controller:
+        arm = XArm("manipulator", arm_config(controller.host))
+        arm.connect()
+        try:
+            yield arm, controller
+        finally:
+            arm.close()
+
+
+def test_the_fake_remembers_where_the_arm_was_for_a_sensor_model(
+        still: tuple[XArm, FakeXArm]) -> None:
+    arm, fake = still
     start = arm.position()
     arm.move_to(Pose(x=start.x + 40.0, y=start.y, z=start.z), speed_mm_s=100.0)
     sent = [r.at for r in fake.requests if r.name == "MOVE_LINE"][-1]
@@ -113,9 +127,12 @@ def test_the_fake_remembers_where_the_arm_was_for_a_sensor_model(arm: XArm,
     # 40 mm at 100 mm/s ramping at the configured 2000 mm/s^2: (0.4 + 0.05) s * TIME_FACTOR,
     # symmetric about its midpoint; 1.25 mm into the ramp-up after a quarter of the ramp
     duration, ramp = 0.45 * TIME_FACTOR, 0.05 * TIME_FACTOR
-    assert fake.pose_at(sent + duration / 2)[0] == pytest.approx(start.x + 20.0, abs=0.5)
-    assert fake.pose_at(sent + duration / 2)[1] == pytest.approx(start.y, abs=1e-6)
-    early = fake.pose_at(sent + ramp / 2)[0] - start.x      # 0.5 a (r/2)^2, r = 0.05 s
+    # where the fake was when the move was sent (the SDK's own reading can lag a report
+    # behind when an earlier test's motion has just ended)
+    x0, y0 = fake.pose_at(sent)[:2]
+    assert fake.pose_at(sent + duration / 2)[0] == pytest.approx(x0 + 20.0, abs=0.5)
+    assert fake.pose_at(sent + duration / 2)[1] == pytest.approx(y0, abs=1e-6)
+    early = fake.pose_at(sent + ramp / 2)[0] - x0      # 0.5 a (r/2)^2, r = 0.05 s
     assert early == pytest.approx(0.5 * 2000 * 0.025 ** 2, rel=0.2)
     assert fake.pose_at(t1)[:2] == pytest.approx([start.x + 40.0, start.y], abs=0.5)
     assert fake.pose_at(time.monotonic())[:2] == pytest.approx([start.x + 40, start.y + 20],

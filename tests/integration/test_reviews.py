@@ -92,15 +92,16 @@ def test_the_queue_lists_closed_unresolved_episodes_without_a_disposition_oldest
     queue = r.json()
     ours = [i for i in queue if i["episode_id"] in ran.episodes.values()]
     reviewed = {n for n in ("u1", "u2", "u3", "u4") if ran.review_events(n)}
+    # in any test order: the other tests dispose of u1, u2 and u3, never of u4
     assert [i["episode_id"] for i in ours] == [
         ran.episodes[n] for n in ("u1", "u2", "u3", "u4") if n not in reviewed]
-    assert reviewed == set(), "this test reads the queue before any disposition"
-    first = ours[0]
-    assert first["order_id"] == "WO-u1" and first["part_serial"] == "P-WO-u1"
-    assert first["specification_id"] == "cube-l1" and first["cell"] == "sim"
-    assert "LOOK budget exhausted" in first["unresolved_reason"]
-    assert "H1-DIA" in first["uncovered"]
-    assert first["review_url"] == f"/v1/episodes/{ran.episodes['u1']}/review"
+    assert "u4" not in reviewed
+    last = ours[-1]
+    assert last["order_id"] == "WO-u4" and last["part_serial"] == "P-WO-u4"
+    assert last["specification_id"] == "cube-l1" and last["cell"] == "sim"
+    assert "LOOK budget exhausted" in last["unresolved_reason"]
+    assert "H1-DIA" in last["uncovered"]
+    assert last["review_url"] == f"/v1/episodes/{ran.episodes['u4']}/review"
     ages = [i["age_seconds"] for i in ours]
     assert all(a >= 0 for a in ages) and ages == sorted(ages, reverse=True)
     closed = [i["closed_at"] for i in ours]
@@ -137,7 +138,7 @@ def test_a_reviewer_records_a_disposition_once_as_an_event_in_its_own_stream(
     assert shown.status_code == 200 and shown.json() | {"created": True} == stored
     queue = ran.http.get("/v1/reviews").json()
     assert ran.episodes["u1"] not in [i["episode_id"] for i in queue]
-    assert ran.episodes["u2"] in [i["episode_id"] for i in queue]
+    assert ran.episodes["u4"] in [i["episode_id"] for i in queue]   # never disposed of
 
     again = post(ran, "u1", body)
     assert again.status_code == 200, again.text
