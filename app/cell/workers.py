@@ -214,4 +214,6 @@ def cell_handlers(role: str, cell: CellConfig, container: Container, *,
                             pose_smoothing_s=cell.poses.scan.pose_smoothing_s).handlers()
     from app.workers.vlm import VlmModels
 
-    return VlmModels.from_device(d.vlm, container.blobs, container.catalog).handlers()
+    models = VlmModels.from_device(d.vlm, container.blobs, container.catalog)
+    models.union = container.settings.grounder == "union"
+    return models.handlers()

@@ -803,3 +803,18 @@ def test_the_union_takes_both_groundings_and_records_both(
     assert grounded.provenance["vlm_concepts"] == ["bolt_pattern"]
     assert grounded.provenance["embedded"]["requirements"] == ["A-FLAT"]
     assert grounded.provenance["agreed"] is False
+
+
+@pytest.mark.parametrize("setting, union", [("remote", False), ("union", True)])
+def test_frame_grounder_chooses_between_the_checked_and_the_union_vlm_grounding(
+        tmp_path: Path, fake: FakeChatServer, setting: str, union: bool) -> None:
+    container = bootstrap(Settings(data_dir=tmp_path, vlm_base_url=fake.base_url,
+                                   grounder=setting))  # type: ignore[arg-type]
+    models = getattr(handlers_for("model", container, backend="openai")["GroundInstruction"],
+                     "__self__", None)
+    try:
+        assert isinstance(models, VlmModels) and models.union is union
+    finally:
+        if models is not None:
+            models.close()
+        container.close()
