@@ -40,8 +40,6 @@ NAME = "embedded-v2"
 RELATION_CHARACTERISTICS = frozenset({"spacing", "consistency"})
 _SEPARATORS = frozenset({".", ",", ";", ":", "!", "?", "and", "also", "plus", "then", "&",
                          "while", "but"})
-_WEAK_WHOLE = frozenset({"all", "every", "each", "full", "fully", "complete", "completely",
-                         "entire", "entirely", "whole", "anything", "ready"})
 _ADDITIONS = frozenset({"including", "include", "includes", "as well as", "along with",
                         "together with", "in addition to", "in addition", "besides", "plus",
                         "also"})
@@ -544,7 +542,7 @@ class _Reader:
                 self.used.add(k)
                 k += 1
                 continue
-            if m.kind in ("role", "place", "function") and self._modifier_role(k):
+            if m.kind in ("role", "place", "function"):
                 nxt = self._next_content(k)
                 if nxt is not None and nxt.kind in ("ftype", "feature_id", "number",
                                                     "ordinal", "role", "concept"):
@@ -646,9 +644,6 @@ class _Reader:
                 self.unexplained.append(text)
         return self._resolve([r for r in requests if r.chars or r.refs or r.functions
                               or r.concepts or r.direct])
-
-    def _modifier_role(self, k: int) -> bool:
-        return True
 
     def _before_feature(self, k: int) -> bool:
         """A place word right before a feature word ("the big bore", "the top hole") that is
@@ -940,23 +935,6 @@ class _Reader:
     def _fix_note(self, a: int, b: int) -> str:
         return "; ".join(f"'{self.toks[i].text}' read as '{self.fixed[i]}'"
                          for i in range(a, b) if i in self.fixed)
-
-    def _named_features(self, words: list[str]) -> set[str]:
-        """Features of S concepts whose name or aliases carry the feature word itself."""
-        forms: set[str] = set()
-        for w in words:
-            forms |= forms_of(w)
-        out: set[str] = set()
-        for c in self.g.ix.spec.concepts:
-            if c.kind != "feature":
-                continue
-            cw: set[str] = set()
-            for text in (c.name, *c.aliases):
-                for t in tokens(text):
-                    cw |= t.forms
-            if cw & forms:
-                out |= self.g._concept_leaves(c.id)[0]
-        return out
 
     def _region_ref(self, k: int, places: list[int],
                     probe: bool = False) -> tuple[Reference | None, int]:
