@@ -1,8 +1,11 @@
 """Task scope: grounding contract and deterministic expansion (eq. 2, 8).
 
-A grounder (the embedded vocabulary matcher here, a VLM elsewhere) proposes concept identifiers;
-`validate_grounding` rejects any identifier absent from S, and `expand` follows only the
-dependencies S declares, so every leaf requirement in scope is traceable to a concept.
+A grounder proposes concept identifiers and leaf requirements: the embedded grounder
+(`app.domain.grounding`, embedded-v2, the default), a VLM, or the first-generation vocabulary
+matcher here (`ground_by_vocabulary`: what older ledgers were grounded by, and what the
+vlm_direct baseline's simulated agent reads instructions with). `validate_proposal` rejects any
+identifier absent from S, and `expand` follows only the dependencies S declares, so every leaf
+requirement in scope is traceable to what the grounder proposed.
 """
 
 from __future__ import annotations
