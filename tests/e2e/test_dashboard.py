@@ -200,7 +200,10 @@ def test_the_episode_list_filters_by_outcome_cell_specification_and_date(
     badges = page.locator("#episodes tbody .badge")
     assert badges.count() >= 1
     assert set(badges.all_inner_texts()) == {"UNRESOLVED"}
-    expect(row.locator("td").last).to_have_text("waiting")
+    # the review column: "waiting", or the disposition when the reviewer test ran first
+    review = desk.http.get(f"/v1/episodes/{desk.episodes['unresolved']}/review")
+    shown = "waiting" if review.status_code == 404 else review.json()["disposition"]
+    expect(row.locator("td").last).to_have_text(shown)
 
     page.select_option("select[name=outcome]", "PASS")
     page.get_by_role("button", name="Filter").click()
