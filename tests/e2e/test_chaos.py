@@ -78,8 +78,10 @@ def test_sigkills_during_concurrent_episodes_lose_and_duplicate_nothing(
     restart_pg = os.environ.get("FRAME_CHAOS_PG_RESTART") == "1"
     plan = make_plan(SEED, episodes=3, kills=10, window_s=24, restart_postgres=restart_pg)
     try:
+        # a worker found idle gets up to 10 s to claim a command before it is killed: on a
+        # busy host the default 2 s let every kill land between commands (SEED=43601917 run)
         report = run_chaos(plan, tmp_path, pg_database_url, time_scale=0.15,
-                           drain_timeout_s=120, echo=lambda line: None)
+                           drain_timeout_s=120, aim_s=10.0, echo=lambda line: None)
     finally:
         # A PostgreSQL restart killed the admin engine's pooled connection: drop it, so the
         # fixture can still drop this test's database.
