@@ -42,8 +42,8 @@ from app.cell.vlm import (
     api_key,
 )
 from app.domain.episode import events as ev
-from app.domain.grounding.embedded import EmbeddedGrounding
-from app.domain.scope import GroundingRejected, expand, validate_proposal
+from app.domain.grounding.embedded import EmbeddedGrounding, uncovered, words_selecting
+from app.domain.scope import GroundingRejected, validate_proposal
 from app.domain.spec import Specification
 from app.ledger import BlobStore, ClaimedCommand
 from app.workers.runner import Handler
@@ -414,7 +414,6 @@ class VlmModels:
                 backend=BACKEND, duration_s=_since(started),
                 provenance={"model": self.grounder.name, "embedded": embedded,
                             "note": "not sent to the VLM: the embedded reading abstained"})
-        wanted = set(expand(index, reading.concepts, reading.requirements))
         feedback: str | None = None
         checks: list[dict[str, Any]] = []
         missing: set[str] = set()
@@ -427,14 +426,13 @@ class VlmModels:
                 concepts, _ = validate_proposal(proposal.value, (), index)
             except GroundingRejected:
                 break                       # passed on as produced: the episode rejects it
-            got = set(expand(index, concepts))
             if self.union:
                 return self._union(cmd, reading, embedded, proposal, list(concepts), started)
-            missing = wanted - got
+            missing = set(uncovered(reading, index, concepts))
             checks.append({"concepts": list(concepts), "missing": sorted(missing)})
             if not missing:
                 break
-            words = _spans_selecting(reading, index, missing)
+            words = words_selecting(reading, index, missing)
             feedback = (f"Your answer {list(concepts)} leaves words of the instruction "
                         f"unexplained: {', '.join(repr(w) for w in words)} select "
                         f"{', '.join(sorted(missing))}, which none of the concepts you chose "
@@ -442,7 +440,7 @@ class VlmModels:
         provenance = {**_provenance(self.grounder.name, proposal), "embedded": embedded,
                       "checks": checks}
         if missing:
-            words = _spans_selecting(reading, index, missing)
+            words = words_selecting(reading, index, missing)
             reason = (f"the VLM grounding leaves {', '.join(repr(w) for w in words)} "
                       f"unexplained (they select {', '.join(sorted(missing))}) after "
                       f"{len(checks)} answer(s)")
@@ -492,28 +490,6 @@ def _reading(g: EmbeddedGrounding) -> dict[str, Any]:
     return {"grounder": g.grounder, "lexicon": g.lexicon, "concepts": list(g.concepts),
             "requirements": list(g.requirements), "abstained": g.abstained,
             "explanation": [s.as_dict() for s in g.explanation]}
-
-
-def _spans_selecting(g: EmbeddedGrounding, index: Any, missing: set[str]) -> list[str]:
-    """The instruction's words whose reading selects a missing requirement: its
-    characteristic, its feature or face, or a concept that reaches it."""
-    out: list[str] = []
-    for span in g.explanation:
-        if span.role in ("neutral", "value", "modifier", "context"):
-            continue
-        hit = False
-        for rid in missing:
-            req = index.requirements[rid]
-            targets = set(span.targets)
-            region = req.region or (index.features[req.feature].region if req.feature else None)
-            if targets & {req.characteristic, req.feature, region, rid} - {None}:
-                hit = True
-            elif any(t in index.concepts and rid in expand(index, [t]) for t in targets):
-                hit = True
-        if hit:
-            out.append(span.text)
-    return list(dict.fromkeys(out)) or [s.text for s in g.explanation
-                                        if s.role not in ("neutral", "value")]
 
 
 def _since(started: float) -> float:

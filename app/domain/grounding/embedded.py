@@ -1549,3 +1549,35 @@ def ground(instruction: str, spec: Specification | SpecIndex,
            lexicon: Lexicon) -> EmbeddedGrounding:
     """Ground an instruction with the embedded grounder and one lexicon revision."""
     return Grounder(spec, lexicon).ground(instruction)
+
+
+def uncovered(reading: EmbeddedGrounding, index: SpecIndex,
+              concepts: Iterable[str]) -> list[str]:
+    """The requirements the embedded reading selects that another grounder's concepts do not
+    reach (in S's order): what that grounding would silently leave out."""
+    from app.domain.scope import expand
+    wanted = expand(index, reading.concepts, reading.requirements)
+    got = set(expand(index, concepts))
+    return [rid for rid in wanted if rid not in got]
+
+
+def words_selecting(reading: EmbeddedGrounding, index: SpecIndex,
+                    missing: Iterable[str]) -> list[str]:
+    """The instruction's words whose reading selects one of `missing`: its characteristic,
+    its feature or face, or a concept that reaches it (every content word if none does)."""
+    from app.domain.scope import expand
+    missing = set(missing)
+    out: list[str] = []
+    for span in reading.explanation:
+        if span.role in ("neutral", "value", "modifier", "context"):
+            continue
+        targets = set(span.targets)
+        for rid in missing:
+            req = index.requirements[rid]
+            region = req.region or (index.features[req.feature].region if req.feature else None)
+            if targets & ({req.characteristic, req.feature, region, rid} - {None}) or any(
+                    t in index.concepts and rid in expand(index, [t]) for t in targets):
+                out.append(span.text)
+                break
+    return list(dict.fromkeys(out)) or [s.text for s in reading.explanation
+                                        if s.role not in ("neutral", "value")]
