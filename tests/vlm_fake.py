@@ -61,9 +61,27 @@ class Hang:
 Step = Reply | Fail | Hang
 
 
-def concepts(*ids: object) -> Reply:
-    """A grounding answer naming these concept ids."""
-    return Reply(json.dumps({"concepts": list(ids)}))
+def concepts(*ids: object, spans: Mapping[str, str] | None = None) -> Reply:
+    """A grounding answer naming these concept ids, each citing the span `spans` gives it, or
+    else the whole instruction (a model that quotes everything for every concept)."""
+
+    def content(body: dict[str, Any]) -> str:
+        whole = instruction_of(body)
+        return json.dumps({"concepts": [{"concept": c, "span": (spans or {}).get(str(c), whole)}
+                                        for c in ids]})
+
+    return Reply(content)
+
+
+def instruction_of(body: dict[str, Any]) -> str:
+    """The instruction of a grounding request, as OpenAIChatGrounder words it ('Instruction:
+    ...' before the concept vocabulary); '' if there is none."""
+    for message in body.get("messages", []):
+        content = message.get("content")
+        if message.get("role") == "user" and isinstance(content, str) \
+                and content.startswith("Instruction: "):
+            return content[len("Instruction: "):].rpartition("\n\nConcept vocabulary")[0]
+    return ""
 
 
 def scores(values: Mapping[str, object]) -> Reply:
@@ -207,7 +225,9 @@ class FakeChatServer:
             return f"Invalid schema for response_format '{spec['name']}': {'; '.join(problems)}"
         if spec["name"] == "grounding":
             items = spec["schema"].get("properties", {}).get("concepts", {}).get("items", {})
-            enum = items.get("enum")
+            enum = items.get("properties", {}).get("concept", {}).get("enum")
+            if items.get("properties", {}).get("span", {}).get("type") != "string":
+                return "the grounding schema must ask for the span that selects each concept"
             if not isinstance(enum, list) or not enum:
                 return "the grounding schema must enumerate the concept ids of S"
             if self.concept_ids is not None and sorted(enum) != sorted(self.concept_ids):

@@ -42,7 +42,12 @@ from app.cell.vlm import (
     api_key,
 )
 from app.domain.episode import events as ev
-from app.domain.grounding.embedded import EmbeddedGrounding, uncovered, words_selecting
+from app.domain.grounding.embedded import (
+    EmbeddedGrounding,
+    uncited,
+    uncovered,
+    words_selecting,
+)
 from app.domain.scope import GroundingRejected, validate_proposal
 from app.domain.spec import Specification
 from app.ledger import BlobStore, ClaimedCommand
@@ -60,8 +65,11 @@ BACKEND = "openai"
 GROUNDING_PROMPT = (
     "You ground inspection instructions in a part specification. From the concept vocabulary "
     "given, choose every concept the instruction asks to have inspected. Use identifiers "
-    "exactly as listed; never invent one. Answer with a JSON object "
-    '{"concepts": [identifier, ...]}.'
+    "exactly as listed; never invent one. For each concept, quote the words of the "
+    "instruction that select it, verbatim. Every word that names a characteristic (flatness, "
+    "depth, position, ...) or a feature (a hole, a groove, a face, ...) must be quoted for some "
+    "concept. Answer with a JSON object "
+    '{"concepts": [{"concept": identifier, "span": words of the instruction}, ...]}.'
 )
 
 MATCHING_PROMPT = (
@@ -90,6 +98,8 @@ class Proposal(Generic[T]):
     value: T
     conforms: bool = True
     attempts: list[Attempt] = field(default_factory=list)
+    # a grounding's per-concept citations, as produced: [{"concept": id, "span": words}]
+    cited: list[dict[str, Any]] = field(default_factory=list)
 
 
 class Grounder(Protocol):
@@ -102,8 +112,9 @@ class Grounder(Protocol):
 
     def ground(self, instruction: str, spec: Specification,
                feedback: str | None = None) -> Proposal[list[Any]]:
-        """The proposed concept ids, as produced (the episode validates them against S);
-        `feedback` says why an earlier answer was not accepted."""
+        """The proposed concept ids, as produced (the episode validates them against S), with
+        the instruction span the model cites for each (`Proposal.cited`); `feedback` says why
+        an earlier answer was not accepted."""
         ...
 
 
@@ -122,19 +133,46 @@ class RegionMatcher(Protocol):
 
 
 def grounding_schema(spec: Specification) -> dict[str, Any]:
-    """Response schema whose only admissible items are the concept ids of S (eq. 8)."""
+    """Response schema whose only admissible concepts are the concept ids of S (eq. 8), each
+    with the instruction span that selects it."""
     return {
         "type": "object",
         "properties": {
             "concepts": {
                 "type": "array",
-                "items": {"type": "string", "enum": [c.id for c in spec.concepts]},
+                "items": {
+                    "type": "object",
+                    "properties": {
+                        "concept": {"type": "string", "enum": [c.id for c in spec.concepts]},
+                        "span": {"type": "string"},
+                    },
+                    "required": ["concept", "span"],
+                    "additionalProperties": False,
+                },
                 "minItems": 1,
             }
         },
         "required": ["concepts"],
         "additionalProperties": False,
     }
+
+
+def citations(items: Sequence[Any]) -> tuple[list[Any], list[dict[str, Any]]]:
+    """(concept ids, citations) of a grounding answer's items, as produced: a record gives its
+    `concept` and `span`; a bare identifier (a server that ignored the schema) is a concept
+    cited by no span. Anything else is passed on as the id for the episode to reject."""
+    ids: list[Any] = []
+    cited: list[dict[str, Any]] = []
+    for item in items:
+        if isinstance(item, Mapping):
+            ids.append(item.get("concept"))
+            span = item.get("span")
+            cited.append({"concept": item.get("concept"),
+                          "span": span if isinstance(span, str) else None})
+        else:
+            ids.append(item)
+            cited.append({"concept": item, "span": None})
+    return ids, cited
 
 
 def region_scores_schema(region_ids: Sequence[str]) -> dict[str, Any]:
@@ -231,7 +269,8 @@ class OpenAIChatGrounder(ChatCompletions):
         if feedback:
             messages.append({"role": "user", "content": feedback})
         answer = self.ask(messages, "grounding", grounding_schema(spec), {"concepts": list})
-        return _proposal(answer, list(answer.value["concepts"]))
+        ids, cited = citations(answer.value["concepts"])
+        return Proposal(ids, answer.conforms, answer.attempts, cited)
 
 
 class OpenAIChatRegionMatcher(ChatCompletions):
@@ -394,10 +433,12 @@ class VlmModels:
         The embedded grounder (embedded-v2) reads the same words first. If it cannot account
         for them (it names the words), the grounding abstains with that reason: the episode
         ends UNRESOLVED before any motion, as a refused work order would have. Otherwise the
-        VLM's scope must hold every requirement the embedded reading selects: a VLM answer that
-        leaves a characteristic, feature or face of the instruction unexplained is asked again
-        (naming those words and what they select) up to `checks` times, then the grounding
-        abstains, naming them. With `union` both are taken. Concept ids outside S are passed
+        VLM's answer is held to the reading on two counts: its scope must hold every
+        requirement the embedded reading selects, and the spans it cites per concept must be
+        words of the instruction that cover every characteristic and feature span the reading
+        found. An answer failing either is asked again (naming the words and what they select)
+        up to `checks` times, then the grounding abstains, naming them. With `union` both are
+        taken. Concept ids outside S are passed
         on as produced for the episode to reject."""
         p = cmd.payload
         rev, instruction = p["specification"], p["instruction"]
@@ -416,7 +457,7 @@ class VlmModels:
                             "note": "not sent to the VLM: the embedded reading abstained"})
         feedback: str | None = None
         checks: list[dict[str, Any]] = []
-        missing: set[str] = set()
+        problems: Problems = Problems()
         for _ in range(self.checks + 1):
             try:
                 proposal = self.grounder.ground(instruction, spec, feedback)
@@ -428,27 +469,27 @@ class VlmModels:
                 break                       # passed on as produced: the episode rejects it
             if self.union:
                 return self._union(cmd, reading, embedded, proposal, list(concepts), started)
-            missing = set(uncovered(reading, index, concepts))
-            checks.append({"concepts": list(concepts), "missing": sorted(missing)})
-            if not missing:
+            missing = uncovered(reading, index, concepts)
+            fabricated, uncited_words = uncited(reading, instruction,
+                                                [c["span"] for c in proposal.cited])
+            problems = Problems(missing, words_selecting(reading, index, missing)
+                                if missing else [], fabricated, uncited_words)
+            checks.append({"concepts": list(concepts), "cited": proposal.cited,
+                           "missing": missing, "fabricated": fabricated,
+                           "uncited": uncited_words})
+            if not problems:
                 break
-            words = words_selecting(reading, index, missing)
-            feedback = (f"Your answer {list(concepts)} leaves words of the instruction "
-                        f"unexplained: {', '.join(repr(w) for w in words)} select "
-                        f"{', '.join(sorted(missing))}, which none of the concepts you chose "
-                        "covers. Choose every concept the instruction asks to have inspected.")
+            feedback = problems.feedback(list(concepts))
         provenance = {**_provenance(self.grounder.name, proposal), "embedded": embedded,
-                      "checks": checks}
-        if missing:
-            words = words_selecting(reading, index, missing)
-            reason = (f"the VLM grounding leaves {', '.join(repr(w) for w in words)} "
-                      f"unexplained (they select {', '.join(sorted(missing))}) after "
-                      f"{len(checks)} answer(s)")
+                      "cited": proposal.cited, "checks": checks}
+        if problems:
             return ev.InstructionGrounded(
                 command_id=cmd.command_id, grounder=self.grounder.name,
                 concepts=proposal.value, explanation=embedded["explanation"],
-                lexicon=reading.lexicon, abstained=reason, unexplained=words,
-                backend=BACKEND, duration_s=_since(started), provenance=provenance)
+                lexicon=reading.lexicon,
+                abstained=f"{problems.reason()} after {len(checks)} answer(s)",
+                unexplained=problems.words(), backend=BACKEND, duration_s=_since(started),
+                provenance=provenance)
         return ev.InstructionGrounded(command_id=cmd.command_id, grounder=self.grounder.name,
                                       concepts=proposal.value, backend=BACKEND,
                                       explanation=embedded["explanation"],
@@ -466,7 +507,7 @@ class VlmModels:
             explanation=embedded["explanation"], lexicon=reading.lexicon, backend=BACKEND,
             duration_s=_since(started),
             provenance={**_provenance(self.grounder.name, proposal), "embedded": embedded,
-                        "vlm_concepts": concepts,
+                        "vlm_concepts": concepts, "cited": proposal.cited,
                         "agreed": set(concepts) == set(reading.concepts)
                         and not reading.requirements})
 
@@ -483,6 +524,58 @@ class VlmModels:
                                  scores=proposal.value, model=self.matcher.model,
                                  backend=BACKEND, duration_s=_since(started),
                                  provenance=_provenance(self.matcher.model, proposal))
+
+
+@dataclass(frozen=True)
+class Problems:
+    """What keeps a VLM grounding from being accepted against the embedded reading."""
+
+    missing: list[str] = field(default_factory=list)       # requirements it leaves out
+    selecting: list[str] = field(default_factory=list)     # the words that select them
+    fabricated: list[str] = field(default_factory=list)    # cited spans not in the instruction
+    uncited: list[str] = field(default_factory=list)       # characteristic/feature spans no
+    #                                                        citation covers
+
+    def __bool__(self) -> bool:
+        return bool(self.missing or self.fabricated or self.uncited)
+
+    def words(self) -> list[str]:
+        """The instruction's words the grounding leaves unexplained."""
+        return list(dict.fromkeys([*self.selecting, *self.uncited]))
+
+    def reason(self) -> str:
+        """Why the grounding abstains."""
+        parts = []
+        if self.missing:
+            parts.append(f"the VLM grounding leaves {_quoted(self.selecting)} unexplained "
+                         f"(they select {', '.join(self.missing)})")
+        if self.uncited:
+            parts.append(f"the VLM cites no words for {_quoted(self.uncited)}")
+        if self.fabricated:
+            parts.append(f"the VLM cites words not in the instruction: "
+                         f"{_quoted(self.fabricated)}")
+        return "; ".join(parts)
+
+    def feedback(self, concepts: list[str]) -> str:
+        """What the model is told when it is asked again."""
+        parts = [f"Your answer {concepts} was not accepted."]
+        if self.missing:
+            parts.append(f"The words {_quoted(self.selecting)} select "
+                         f"{', '.join(self.missing)}, which none of the concepts you chose "
+                         "covers.")
+        if self.uncited:
+            parts.append(f"No concept you chose cites {_quoted(self.uncited)}: each names a "
+                         "characteristic or a feature and must be quoted as the span of the "
+                         "concept it selects.")
+        if self.fabricated:
+            parts.append(f"The spans {_quoted(self.fabricated)} do not occur in the "
+                         "instruction: quote its words verbatim.")
+        parts.append("Choose every concept the instruction asks to have inspected.")
+        return " ".join(parts)
+
+
+def _quoted(words: Sequence[str]) -> str:
+    return ", ".join(repr(w) for w in words)
 
 
 def _reading(g: EmbeddedGrounding) -> dict[str, Any]:

@@ -33,6 +33,7 @@ from __future__ import annotations
 
 import json
 import math
+import re
 import threading
 from dataclasses import dataclass
 from pathlib import Path
@@ -196,7 +197,9 @@ class SimVlm:
             raise ValueError(f"the request grounds in specification {spec_id!r}; the part in "
                              f"the cell is specified by {ix.spec.id!r}")
         grounding = ground_by_vocabulary(instruction, ix.spec)
-        return json.dumps({"concepts": list(grounding.concepts)})
+        return json.dumps({"concepts": [
+            {"concept": c, "span": cited_words(instruction, grounding.matched[c])}
+            for c in grounding.concepts]})
 
     def region_scores(self, body: dict[str, Any]) -> str:
         """`{"scores": {region: score}}` for the schema's regions, as the simulated VLM scores
@@ -216,6 +219,16 @@ class SimVlm:
         scores = self.cell.match(self.serial, payload, regions, cid,
                                  views_in_prompt=len(images))
         return json.dumps({"scores": scores})
+
+
+def cited_words(instruction: str, phrase: str) -> str:
+    """The instruction's own words the vocabulary phrase matched (its words in order, each
+    perhaps with a plural 's', anything but letters and digits between them), as a VLM quotes
+    the span that selects a concept; the phrase itself if it cannot be found."""
+    words = re.findall(r"[a-z0-9]+", phrase.lower())
+    pattern = r"[^a-z0-9]+".join(re.escape(w.removesuffix("s")) + "s?" for w in words)
+    found = re.search(rf"(?<![a-z0-9]){pattern}(?![a-z0-9])", instruction, re.IGNORECASE)
+    return found.group(0) if found else phrase
 
 
 def grounding_request(body: dict[str, Any]) -> tuple[str, str]:

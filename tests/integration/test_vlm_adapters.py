@@ -128,7 +128,10 @@ def test_grounding_request_constrains_the_answer_to_exactly_the_concept_ids_of_s
     assert schema["required"] == ["concepts"] and schema["additionalProperties"] is False
     items = schema["properties"]["concepts"]
     assert items["minItems"] == 1
-    assert items["items"]["enum"] == [c.id for c in spec.concepts]
+    record = items["items"]
+    assert record["properties"]["concept"]["enum"] == [c.id for c in spec.concepts]
+    assert record["properties"]["span"] == {"type": "string"}
+    assert record["required"] == ["concept", "span"] and record["additionalProperties"] is False
     system, user = body["messages"]
     assert system["role"] == "system" and user["role"] == "user"
     assert INSTRUCTION in user["content"]
@@ -157,7 +160,7 @@ def test_an_id_outside_s_is_reasked_with_the_rejection_fed_back_and_the_answer_a
     proposal = grounder.ground(INSTRUCTION, spec)
     assert proposal.value == ["bolt_pattern"] and proposal.conforms
     assert outcomes(proposal.attempts) == [("rejected", 200), ("accepted", 200)]
-    assert "$.concepts[1]: 'thread_M6' is not one of the identifiers" in (
+    assert "$.concepts[1].concept: 'thread_M6' is not one of the identifiers" in (
         proposal.attempts[0]["error"])
     assert "thread_M6" in proposal.attempts[0]["reply"]
     first, again = fake.requests_for("grounding")
@@ -777,6 +780,41 @@ def test_a_vlm_scope_that_keeps_dropping_a_span_abstains_and_the_episode_never_m
     assert "A-FLAT" in grounded.abstained and "after 3 answer(s)" in grounded.abstained
     assert "warping" in grounded.unexplained
     assert len(fake.requests_for("grounding")) == 3
+
+
+def test_a_vlm_citing_words_the_instruction_does_not_hold_is_asked_again_to_quote_them(
+        fake: FakeChatServer, grounder: OpenAIChatGrounder, matcher: OpenAIChatRegionMatcher,
+        stored_cube: tuple[Any, str]) -> None:
+    container, rev = stored_cube
+    # the right concept, justified by words the user never wrote; then quoted verbatim
+    fake.script("grounding", concepts("mounting_face", spans={"mounting_face": "flatness of A"}),
+                concepts("mounting_face", spans={"mounting_face": "warping of  the FACE"}))
+    grounded = vlm_models(grounder, matcher, container).ground(ground_command(rev, WARPING))
+    assert isinstance(grounded, ev.InstructionGrounded) and grounded.abstained is None
+    first, second = grounded.provenance["checks"]
+    assert first["missing"] == [] and first["fabricated"] == ["flatness of A"]
+    assert second["fabricated"] == [] and second["uncited"] == []
+    assert grounded.provenance["cited"] == [{"concept": "mounting_face",
+                                             "span": "warping of  the FACE"}]
+    again = fake.requests_for("grounding")[1]["messages"][-1]["content"]
+    assert "'flatness of A'" in again and "verbatim" in again
+
+
+def test_a_vlm_scope_that_never_cites_the_characteristic_abstains_naming_it(
+        fake: FakeChatServer, grounder: OpenAIChatGrounder, matcher: OpenAIChatRegionMatcher,
+        stored_cube: tuple[Any, str]) -> None:
+    container, rev = stored_cube
+    # its scope holds A-FLAT, but no concept is said to be selected by 'warping'
+    fake.always("grounding", concepts("mounting_face", spans={"mounting_face": "the face"}))
+    grounded = vlm_models(grounder, matcher, container).ground(ground_command(rev, WARPING))
+    assert isinstance(grounded, ev.InstructionGrounded)
+    assert all(c["missing"] == [] and c["uncited"] == ["warping"]
+               for c in grounded.provenance["checks"])
+    assert grounded.abstained is not None
+    assert "the VLM cites no words for 'warping'" in grounded.abstained
+    assert "after 3 answer(s)" in grounded.abstained and grounded.unexplained == ["warping"]
+    again = fake.requests_for("grounding")[1]["messages"][-1]["content"]
+    assert "No concept you chose cites 'warping'" in again
 
 
 def test_what_the_embedded_reading_refuses_is_not_sent_to_the_vlm_and_abstains(

@@ -9,7 +9,7 @@ import pytest
 import yaml
 
 from app import lexicons
-from app.domain.grounding.embedded import Grounder
+from app.domain.grounding.embedded import CITED_ROLES, Grounder, locate, uncited
 from app.domain.grounding.lexicon import build, digest_of
 from app.domain.grounding.text import tokens
 from app.domain.scope import expand
@@ -160,3 +160,28 @@ def test_a_bolt_circle_diameter_is_where_the_holes_are_not_how_big_each_is() -> 
     got = scope("Check the bolt circle diameter.")
     assert {"H1-POS", "H2-POS", "H3-POS", "H4-POS"} <= got
     assert not {"H1-DIA", "H2-DIA", "H3-DIA", "H4-DIA"} & got
+
+
+def test_a_cited_span_is_found_whatever_its_case_and_spacing_but_only_if_written() -> None:
+    text = "Check the  Bolt holes\nfor position, please"
+    assert locate(text, "bolt holes for") == (11, 25)
+    assert text[11:25] == "Bolt holes\nfor"
+    assert locate(text, "bolt hole positions") is None
+    assert locate(text, "   ") is None
+
+
+def test_a_vlm_citation_must_be_the_users_words_covering_each_characteristic_and_feature(
+) -> None:
+    g = grounder()
+    text = "Check the flatness of face B and the diameter of hole 3."
+    reading = g.ground(text)
+    assert reading.abstained is None
+    held = {s.text for s in reading.explanation if s.role in CITED_ROLES}
+    assert held == {"flatness", "face B", "diameter", "hole 3"}
+    # every characteristic and feature span overlapped by some citation: accepted
+    assert uncited(reading, text, ["flatness of face B", "diameter of hole 3"]) == ([], [])
+    # one characteristic never cited, one citation the user never wrote, one concept uncited
+    fabricated, unexplained = uncited(reading, text, ["face B", "the bore size", None, ""])
+    assert fabricated == ["the bore size"]
+    assert unexplained == ["flatness", "diameter", "hole 3"]
+    assert uncited(reading, text, ["flatness of", "B", "hole"]) == ([], ["diameter"])

@@ -1581,3 +1581,43 @@ def words_selecting(reading: EmbeddedGrounding, index: SpecIndex,
                 break
     return list(dict.fromkeys(out)) or [s.text for s in reading.explanation
                                         if s.role not in ("neutral", "value")]
+
+
+# the roles of the embedded reading that a VLM grounding must cite a span over: a
+# characteristic, or a feature or face (by a reference, or by the name of S's concept for it);
+# function words, relations and context are held by requirement coverage alone
+CITED_ROLES = frozenset({"characteristic", "feature", "region", "concept"})
+
+
+def locate(instruction: str, span: str) -> tuple[int, int] | None:
+    """Where `span` occurs in the instruction, case and runs of white space aside (character
+    offsets into the instruction); None if it does not occur, or is empty."""
+    words = span.split()
+    if not words:
+        return None
+    pattern = r"\s+".join(re.escape(w) for w in words)
+    found = re.search(pattern, instruction, re.IGNORECASE)
+    return (found.start(), found.end()) if found else None
+
+
+def uncited(reading: EmbeddedGrounding, instruction: str,
+            cited: Iterable[str | None]) -> tuple[list[str], list[str]]:
+    """Hold a VLM's per-concept spans to the embedded reading.
+
+    Returns (fabricated, unexplained): the cited spans that do not occur in the instruction (a
+    concept justified by words the user did not write), and the instruction's characteristic,
+    feature and face spans, as the embedded reading found them (CITED_ROLES), that no cited
+    span overlaps (what the VLM's grounding leaves unexplained)."""
+    fabricated: list[str] = []
+    where: list[tuple[int, int]] = []
+    for text in cited:
+        if not text or not text.strip():
+            continue                # a concept cited by no words: it explains none
+        found = locate(instruction, text)
+        if found is None:
+            fabricated.append(text)
+        else:
+            where.append(found)
+    unexplained = [s.text for s in reading.explanation if s.role in CITED_ROLES
+                   and not any(a < s.end and s.start < b for a, b in where)]
+    return list(dict.fromkeys(fabricated)), list(dict.fromkeys(unexplained))
