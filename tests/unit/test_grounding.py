@@ -185,3 +185,75 @@ def test_a_vlm_citation_must_be_the_users_words_covering_each_characteristic_and
     assert fabricated == ["the bore size"]
     assert unexplained == ["flatness", "diameter", "hole 3"]
     assert uncited(reading, text, ["flatness of", "B", "hole"]) == ([], ["diameter"])
+
+
+def grounder_at(revision: int, workpiece: str = "cube-l1") -> Grounder:
+    doc = yaml.safe_load((SPECS / f"{workpiece}.yaml").read_text(encoding="utf-8"))
+    return Grounder(SpecIndex(parse_specification(doc)), lexicons.load(revision))
+
+
+def test_revision_1_reads_as_it_did_and_revision_2_turns_on_its_rules() -> None:
+    # the rules are the revision's: a ledger grounded with r1 re-reads exactly as recorded
+    text = "The night crew mentioned it. Check the flatness of face B."
+    assert lexicons.load(1).rules == frozenset()
+    assert grounder_at(1).ground(text).abstained is not None
+    r2 = grounder_at(2).ground(text)
+    assert r2.abstained is None and r2.lexicon.startswith("r2:")
+    assert set(expand(grounder_at(2).ix, r2.concepts, r2.requirements)) == {"B-FLAT"}
+    said = [s for s in r2.explanation if s.text == "crew"]
+    assert said and said[0].note == "in a sentence that asks for nothing"
+
+
+def test_a_question_keeps_its_unknown_words_and_abstains_on_them() -> None:
+    out = grounder_at(2).ground("Shift lead here. Is it wobbly?")
+    assert out.abstained is not None and out.unexplained == ("wobbly",)
+
+
+def test_a_revision_naming_an_unknown_reading_rule_is_refused() -> None:
+    document = yaml.safe_load((lexicons.FOLDER / "r2.yaml").read_text(encoding="utf-8"))
+    with pytest.raises(ValueError, match="unknown reading rules guessing"):
+        build({**document, "rules": [*document["rules"], "guessing"]})
+
+
+@pytest.mark.parametrize(("workpiece", "text", "expected"), [
+    # landmarks: a feature S describes on a face but does not inspect finds the face
+    ("stepped-l2a", "Is the face with the drain hole flat?", {"C-FLAT"}),
+    ("stepped-l2a", "Any dings on the drain-hole end?", {"C-DENT"}),
+    # anaphora: the face named before; the first of the features named before
+    ("block-l2a", "Dents on the sealing face, please. And the flatness of that same face.",
+     {"B-DENT", "B-FLAT"}),
+    ("block-l1", "seat depth of the second counterbore and the diameter of the first one",
+     {"CB2-SEAT", "CB1-OD", "CB1-ID"}),
+    # datums: a datum reference frame is neutral; after a face word it is the face
+    ("block-l2a", "Flatness of datum face A-P, and H4 position to A-P|A-B|A-C.",
+     {"A-FLAT", "H4-POS"}),
+    # a range of feature ids
+    ("cube-l1", "position of H1 thru H3", {"H1-POS", "H2-POS", "H3-POS"}),
+])
+def test_revision_2_reads_landmarks_anaphora_datums_and_ranges(workpiece: str, text: str,
+                                                              expected: set[str]) -> None:
+    g = grounder_at(2, workpiece)
+    out = g.ground(text)
+    assert out.abstained is None, out.abstained
+    assert set(expand(g.ix, out.concepts, out.requirements)) == expected | {
+        c for r in expected for c in g.ix.requirements[r].relates}
+
+
+def test_characteristics_after_and_continue_the_list_of_the_request_before() -> None:
+    # "the four holes for size | and position": position is the holes', not only the spaced
+    # ones' that the next item names
+    g = grounder_at(2, "block-l2a")
+    out = g.ground("Check the four holes for size and position, and the hole spacings.")
+    got = set(expand(g.ix, out.concepts, out.requirements))
+    assert {"H1-POS", "H2-POS", "H3-POS", "H4-POS", "S-H12", "S-H23"} <= got
+    assert grounder_at(1, "block-l2a").ground(
+        "Check the four holes for size and position, and the hole spacings.").requirements != \
+        out.requirements
+
+
+def test_a_function_word_waiting_for_a_feature_ends_with_its_sentence() -> None:
+    text = "It will not bolt onto the mounting face. Check the holes for position."
+    out = grounder_at(2, "block-l2a").ground(text)
+    assert "assembly_ready" in out.concepts
+    # in r1 'bolt onto' waited past the full stop and only narrowed the next sentence's holes
+    assert "assembly_ready" not in grounder_at(1, "block-l2a").ground(text).concepts

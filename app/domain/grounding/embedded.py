@@ -45,6 +45,10 @@ _ADDITIONS = frozenset({"including", "include", "includes", "as well as", "along
                         "also"})
 _FEATURE_PREPOSITIONS = frozenset({"on", "of", "in", "at", "from", "near", "by", "across"})
 _DECIMAL = re.compile(r"^\d+\.\d+$")
+# mention kinds that make a sentence ask for something (the narrative rule)
+_CONTENT = frozenset({"char", "ftype", "feature_id", "region_id", "region_word", "place",
+                      "concept", "function", "outside", "requirement", "exclusion",
+                      "ordinal", "exit"})
 
 
 @dataclass(frozen=True)
@@ -145,6 +149,15 @@ class _Vocabulary:
             own.update(t.text for t in tokens(str(text or "")) if t.text.isalpha())
         self.part_words = [phrase(w) for w in sorted(own - self.words) if len(w) > 2]
         self.words |= own
+        # the part's own designation ("L2A", "v2"), which has digits in it
+        self.part_codes = [phrase(t.text) for text in (index.spec.id.replace("-", " "),
+                                                       index.spec.title)
+                           for t in tokens(str(text or ""))
+                           if t.text.isalnum() and not t.text.isalpha()
+                           and not t.text.isdigit()]
+        # S's datums ("A-P", "B-C"): a datum reference frame, or, after a face word, the face
+        self.datums = [(phrase(d.id.replace("-", " ")), d.id, d.region)
+                       for d in index.spec.datums if len(phrase(d.id.replace("-", " ")).words) > 1]
 
 
 class Grounder:
@@ -240,6 +253,9 @@ class Grounder:
         candidates += [(4, p, "neutral", None, "") for p in self.vocab.part_words
                        if not (p.forms[0] & self._domain_forms)]
         candidates += [(0, p, "requirement", rid, rid) for p, rid in self.vocab.requirement_ids]
+        if "datums" in lex.rules:
+            candidates += [(0, p, "datum", region, did) for p, did, region in self.vocab.datums]
+            candidates += [(4, p, "neutral", None, "") for p in self.vocab.part_codes]
         for s in lex.characteristics:
             candidates += [(1, p, "char", s.values, s.name) for p in s.phrases]
         for s in lex.features:
@@ -299,6 +315,12 @@ class Grounder:
                 i = best[2].end
                 continue
             if len(t.text) == 1 and t.text.isalpha():
+                if "datums" in lex.rules and t.text in "uvwxyz" and i + 1 < len(toks) and (
+                        toks[i + 1].text in ("=", ":") or toks[i + 1].text.isdigit()
+                        or _DECIMAL.match(toks[i + 1].text)):
+                    out.append(Mention("neutral", i, i + 1))    # a coordinate: "u=32"
+                    i += 1
+                    continue
                 out.append(Mention("letter", i, i + 1, t.text))
                 i += 1
                 continue
@@ -352,6 +374,7 @@ class _Reader:
         self.last_types: set[str] = set()   # feature types of the last feature reference
         self.last_number: int | None = None  # and the number it ended with
         self.last_features: set[str] = set()
+        self.last_regions: set[str] = set()  # the faces of the last face reference
         self.adding = False                 # "including", "as well as", "plus" seen
         self.used: set[int] = set()         # mention indexes consumed
 
@@ -442,11 +465,24 @@ class _Reader:
                     or requests[-1].concepts or requests[-1].direct:
                 requests[-1].ended_by = word
                 requests.append(_Request(excluded=requests[-1].excluded))
+            elif "coordination" in g.lex.rules and len(requests) > 1 and word in (
+                    "and", "also", "plus", "&") and requests[-2].ended_by == ",":
+                # ", and the hole spacings": a new item of a list, not a topic and its
+                # characteristics ("seat depth, central counterbore")
+                requests[-2].ended_by = ", " + word
 
         while k < len(ms):
             m = ms[k]
             if m.kind == "sep":
                 word = self.toks[m.start].text
+                if "sentences" in g.lex.rules and word in (".", "!", "?", ";"):
+                    # what a word said of a feature or face to come ends with its sentence:
+                    # a function word left waiting is the sentence's function
+                    for j in pending_roles + pending_places:
+                        if ms[j].kind == "function":
+                            requests[-1].functions.append(ms[j])
+                            self.used.add(j)
+                    pending_roles, pending_places = [], []
                 if not (between and word in ("and", "&")):
                     new_request(word)
                 between = False
@@ -501,6 +537,19 @@ class _Reader:
                 self.used.add(k)
                 k += 1
                 continue
+            if m.kind == "datum":
+                self.explain(m, "neutral", note=f"datum {m.name}, a datum reference")
+                self.used.add(k)
+                k += 1
+                continue
+            if m.kind == "letter" and "datums" in g.lex.rules and m.start > 0 and any(
+                    p.words == (self.toks[m.start - 1].text, self.toks[m.start].text)
+                    for p, _, _ in g.vocab.datums):
+                # "face A-P": the face's name and its datum's, run together
+                self.explain(m, "neutral", note="with the letter before it, a datum of S")
+                self.used.add(k)
+                k += 1
+                continue
             if m.kind == "letter" and self._datum_letter(k):
                 self.explain(m, "neutral", note="a datum reference")
                 self.datum_letters.add(k)
@@ -514,6 +563,12 @@ class _Reader:
                     pending_roles.append(k)
                     k += 1
                     continue
+            if m.kind == "char" and "anaphora" in g.lex.rules:
+                ref = self._same(k)
+                if ref is not None:
+                    requests[-1].refs.append(ref)
+                    k += 2
+                    continue
             if m.kind == "char":
                 if m.name == "spacing" and self.toks[m.start].text == "between":
                     between = True
@@ -522,7 +577,9 @@ class _Reader:
                 k += 1
                 continue
             if m.kind == "concept":
-                feats = g._concept_leaves(str(m.value))[0]
+                feats, regs = g._concept_leaves(str(m.value))
+                if regs and not feats:
+                    self.last_regions = set(regs)
                 if feats:
                     self.last_types = {g.ix.features[f].type for f in feats}
                     last = self.toks[m.end - 1].text
@@ -532,6 +589,12 @@ class _Reader:
                     requests[-1].refs.append(hosted)
                     k += 2
                     continue
+                if pending_roles and "concept-roles" in g.lex.rules and \
+                        g.ix.concepts[str(m.value)].kind in ("feature", "group"):
+                    for j in pending_roles:
+                        self.used.add(j)
+                        self.explain(ms[j], "modifier", note=f"says which of {m.value}")
+                    pending_roles = []
                 numbered, k2 = self._concept_number(k)
                 if numbered is not None:
                     self.last_features = set(numbered.features)
@@ -595,9 +658,17 @@ class _Reader:
                     self.used.add(k)
                     k += 1
                     continue
+                if m.kind == "ordinal" and "anaphora" in g.lex.rules:
+                    # "tell me first", "first article": an order, not a feature's number
+                    self.explain(m, "neutral", note="numbers no feature")
+                    self.used.add(k)
+                    k += 1
+                    continue
             if m.kind in ("region_word", "place", "region_id", "letter"):
                 ref, k2 = self._region_ref(k, pending_places)
                 if ref is not None:
+                    if not ref.bare:
+                        self.last_regions = set(ref.regions)
                     pending_places = []
                     requests[-1].refs.append(ref)
                     k = k2
@@ -625,6 +696,13 @@ class _Reader:
                                                        text))
                     k += 1
                     continue
+            if m.kind == "unknown" and "landmarks" in g.lex.rules:
+                ref, k2 = self._landmark_region(k)
+                if ref is not None:
+                    requests[-1].refs.append(ref)
+                    self.last_regions = set(ref.regions)
+                    k = k2
+                    continue
             if m.kind in ("unknown", "role") and self._described_landmark(k):
                 self.explain(m, "modifier", note="a landmark S describes but does not "
                              "inspect; says which one")
@@ -638,12 +716,91 @@ class _Reader:
             if m.kind == "function":
                 requests[-1].functions.append(m)
                 self.used.add(k)
+        narrative = self._narrative() if "narrative" in g.lex.rules else set()
         for k, m in enumerate(ms):
             if k not in self.used:
+                if k in narrative:
+                    self.explain(m, "neutral", note="in a sentence that asks for nothing")
+                    continue
                 text, _, _ = self.span_text(m.start, m.end)
                 self.unexplained.append(text)
         return self._resolve([r for r in requests if r.chars or r.refs or r.functions
                               or r.concepts or r.direct])
+
+    def _landmark_region(self, k: int) -> tuple[Reference | None, int]:
+        """"the drain-hole end", "the vent hole face": words S's face descriptions use for a
+        feature it does not inspect, then the feature word and a face word: that face."""
+        ms = self.mentions
+        j = k
+        while j < len(ms) and ms[j].kind == "unknown" and \
+                self.toks[ms[j].start].forms & self.g.vocab.words:
+            j += 1
+        f = j
+        while f < len(ms) and ms[f].kind == "ftype":
+            f += 1
+        if j == k or f == j or f >= len(ms) or ms[f].kind != "region_word":
+            return None, k
+        words = [self.toks[ms[i].start] for i in range(k, f)]
+        hosts = {rid for rid, forms in self.g._region_forms.items()
+                 if all(t.forms & forms for t in words)}
+        if not hosts:
+            return None, k
+        self.used.update(range(k, f + 1))
+        text, a, b = self.span_text(ms[k].start, ms[f].end)
+        self.spans.append(Span(text, a, b, "region", tuple(sorted(hosts)),
+                               "the face S describes with it (the feature is not inspected)"))
+        return Reference(set(), hosts, None, ms[k].start, ms[f].end, text), f + 1
+
+    def _same(self, k: int) -> Reference | None:
+        """"the same face", "that same hole": the face or feature named last (anaphora)."""
+        ms = self.mentions
+        if self.toks[ms[k].start].text != "same" or ms[k].end - ms[k].start != 1 \
+                or k + 1 >= len(ms):
+            return None
+        nxt = ms[k + 1]
+        if nxt.kind == "region_word" and self.last_regions:
+            targets = set(self.last_regions)
+            ref = Reference(set(), targets, None, ms[k].start, nxt.end, "")
+        elif nxt.kind == "ftype" and self.last_features:
+            targets = set(self.last_features)
+            ref = Reference(targets, set(), None, ms[k].start, nxt.end, "")
+        else:
+            return None
+        self.used.update((k, k + 1))
+        text, a, b = self.span_text(ms[k].start, nxt.end)
+        ref.label = text
+        self.spans.append(Span(text, a, b, "region" if ref.regions else "feature",
+                               tuple(sorted(targets)), "the one named before"))
+        return ref
+
+    def _narrative(self) -> set[int]:
+        """The mentions of sentences that only tell ("Shift lead here.", "Screw heads sat proud
+        on the last batch."): no characteristic, feature, face, concept, function or request
+        word, and no question mark. Their unknown words name nothing to inspect; a sentence
+        that asks anything keeps every unknown word, and the instruction abstains on it."""
+        out: set[int] = set()
+        sentence: list[int] = []
+        asking = False
+
+        def close(question: bool) -> None:
+            nonlocal asking
+            if sentence and not asking and not question:
+                out.update(sentence)
+            sentence.clear()
+            asking = False
+
+        for k, m in enumerate(self.mentions):
+            text = self.toks[m.start].text
+            if m.kind == "sep" and text in (".", "!", "?", ";"):
+                close(text == "?")
+                continue
+            sentence.append(k)
+            if m.kind in _CONTENT or any(matches_at(self.toks, i, p)
+                                         for i in range(m.start, m.end)
+                                         for p in self.g.lex.requests):
+                asking = True
+        close(False)
+        return out
 
     def _before_feature(self, k: int) -> bool:
         """A place word right before a feature word ("the big bore", "the top hole") that is
@@ -767,11 +924,20 @@ class _Reader:
                     later = ms[end].value
                     types = (types & later) or later  # type: ignore[operator, assignment]
                     end += 1
+            elif ("anaphora" in self.g.lex.rules and nxt == k + 2 and self.last_types
+                  and self.toks[ms[k + 1].start].text in ("one", "ones")):
+                # "the first one": of the feature type named last
+                number = int(first.value)  # type: ignore[call-overload]
+                types = frozenset(self.last_types)
+                numbers = list(range(number, number + count))
+                end = nxt
             else:
                 return None, k
         elif first.kind == "feature_id":
             ids = {str(first.value)}
             end = k + 1
+            if "datums" in self.g.lex.rules:
+                ids, end = self._id_range(k)
         elif first.kind == "ftype":
             types = first.value  # type: ignore[assignment]
             words.append(self.toks[first.start].text)
@@ -883,6 +1049,25 @@ class _Reader:
             end = region_end
         return Reference(set(feats), set(), None, ms[start].start, ms[end - 1].end, text), end
 
+    def _id_range(self, k: int) -> tuple[set[str], int]:
+        """"H1 thru H4", "H1 to H4", "H1-H4": every feature id of S numbered in between (a
+        range read where a list was meant is more, never less)."""
+        ms, first = self.mentions, str(self.mentions[k].value)
+        j = k + 1
+        if j < len(ms) and self.toks[ms[j].start].text in ("thru", "through", "to", "till",
+                                                          "until", "-"):
+            j += 1
+        m = re.fullmatch(r"([A-Za-z]+)(\d+)", first)
+        if m is None or j >= len(ms) or ms[j].kind != "feature_id":
+            return {first}, k + 1
+        last = re.fullmatch(r"([A-Za-z]+)(\d+)", str(ms[j].value))
+        if last is None or last.group(1) != m.group(1) or int(last.group(2)) <= int(m.group(2)):
+            return {first}, k + 1
+        wanted = {f"{m.group(1)}{n}" for n in range(int(m.group(2)), int(last.group(2)) + 1)}
+        ids = {f for f in self.g.ix.features if f in wanted}
+        self.used.update(range(k, j + 1))
+        return ids, j + 1
+
     def _number_list(self, j: int) -> tuple[list[int], int]:
         """Numbers from mention j on: "3 and 4", "1, 2 & 3", "1 through 4", "1-4" (a range:
         adjacent numbers or 'through', 'to', 'thru' between them)."""
@@ -963,6 +1148,10 @@ class _Reader:
             if nxt < len(ms) and ms[nxt].kind == "letter":
                 regions = self._regions_by_letter(str(ms[nxt].value))
                 end = nxt + 1
+            elif nxt < len(ms) and ms[nxt].kind == "datum" and ms[nxt].value:
+                # "datum face A-P": the face the plane datum is on
+                regions = {str(ms[nxt].value)}
+                end = nxt + 1
             elif nxt < len(ms) and ms[nxt].kind == "number":
                 regions = self._regions_by_letter(str(ms[nxt].value))
                 end = nxt + 1 if regions else end
@@ -1012,12 +1201,19 @@ class _Reader:
         j = k
         saw_relation = False
         roles: list[int] = []
+        landmarks: list[int] = []       # words S's face descriptions use ("the drain hole")
+        described = "landmarks" in self.g.lex.rules
         while j < len(ms) and (ms[j].kind in ("neutral", "role", "number", "function",
                                               "relation", "modifier")
                                or (ms[j].kind == "char"
-                                   and self.toks[ms[j].start].text in self.g.lex.relations)):
+                                   and self.toks[ms[j].start].text in self.g.lex.relations)
+                               or (described and saw_relation and ms[j].kind == "unknown"
+                                   and bool(self.toks[ms[j].start].forms
+                                            & self.g.vocab.words))):
             word = self.toks[ms[j].start].text
-            if ms[j].kind == "relation" or forms_of(word) & self.g.lex.relations:
+            if ms[j].kind == "unknown":
+                landmarks.append(j)
+            elif ms[j].kind == "relation" or forms_of(word) & self.g.lex.relations:
                 saw_relation = True
             elif ms[j].kind == "role" or (ms[j].kind == "function"
                                           and self._as_role(ms[j]) is not None):
@@ -1045,6 +1241,25 @@ class _Reader:
             # "the face with no holes": a face by what it lacks is not resolved
             for i in negated:
                 self.unexplained.append(self.span_text(ms[i].start, ms[i].end)[0])
+            return None
+        if landmarks and ms[j].kind == "ftype":
+            # "the end with the drain hole": a feature S describes on a face but does not
+            # inspect; the face is the one whose description names it
+            end = j + 1
+            while end < len(ms) and ms[end].kind == "ftype":
+                end += 1
+            words = [self.toks[ms[i].start] for i in (*landmarks, *range(j, end))]
+            hosts = {rid for rid, forms in self.g._region_forms.items()
+                     if all(t.forms & forms for t in words)}
+            if not hosts:
+                return None
+            for i in range(k, end):
+                self.used.add(i)
+            text, a, b = self.span_text(ms[landmarks[0]].start, ms[end - 1].end)
+            self.spans.append(Span(text, a, b, "relation", tuple(sorted(hosts)),
+                                   "the face S describes with it (not itself inspected)"))
+            return hosts, end
+        if landmarks:
             return None
         if ms[j].kind in ("ftype", "feature_id", "ordinal"):
             saved = len(self.spans)
@@ -1454,7 +1669,10 @@ class _Reader:
             char_text = ", ".join(self.span_text(m.start, m.end)[0] for m in req.chars)
             if not refs:
                 # borrow the next request's references, then the previous one's
-                for other in (requests[n + 1:n + 2] + requests[max(0, n - 1):n]):
+                order = requests[n + 1:n + 2] + requests[max(0, n - 1):n]
+                if "coordination" in g.lex.rules and n > 0 and self._continues(requests[n - 1]):
+                    order.reverse()
+                for other in order:
                     borrowed = other.refs + [concept_ref(m) for m in other.concepts]
                     got = self._select(chars, borrowed) if borrowed else []
                     if not got and borrowed:
@@ -1528,6 +1746,14 @@ class _Reader:
         return EmbeddedGrounding(tuple(dict.fromkeys(concepts)),
                                  tuple(dict.fromkeys(requirements)), tuple(self.spans),
                                  g.lex.label, None, (), matched)
+
+    def _continues(self, prev: _Request) -> bool:
+        """Whether a request of characteristics only continues the list the request before it
+        ended with ("the four holes for size | and position"): that request named its
+        references first and its characteristics last, and ended with 'and' or a comma."""
+        refs = prev.refs + [r for r in self._concept_refs(prev)]
+        return (prev.ended_by in ("and", ",", "&") and bool(prev.chars) and bool(refs)
+                and max(m.start for m in prev.chars) > max(r.start for r in refs))
 
     def _function_concepts(self, sense: str) -> list[str]:
         """S's function concepts for a function sense (by their names and aliases)."""

@@ -16,6 +16,9 @@ from typing import Any
 from app.domain.grounding.text import Phrase, phrase
 
 SCHEMA = "frame-lexicon/1"
+# the reading rules a revision may turn on (app.domain.grounding.embedded reads them)
+RULES = frozenset({"narrative", "landmarks", "sentences", "coordination", "anaphora", "datums",
+                   "concept-roles"})
 
 
 @dataclass(frozen=True)
@@ -49,6 +52,10 @@ class Lexicon:
     outside: tuple[Phrase, ...]
     exclusions: tuple[Phrase, ...]
     exits: tuple[Phrase, ...]
+    # reading rules a revision turns on (none in r1, so r1 reads as it always did), and the
+    # words that make a sentence a request (check, measure, ...: they are neutral as well)
+    rules: frozenset[str] = frozenset()
+    requests: tuple[Phrase, ...] = ()
 
     @property
     def label(self) -> str:
@@ -87,6 +94,10 @@ def build(document: dict[str, Any]) -> Lexicon:
     """A Lexicon from a frame-lexicon/1 document (ValueError if it is not one)."""
     if document.get("schema") != SCHEMA:
         raise ValueError(f"not a {SCHEMA} document")
+    unknown = sorted(set(map(str, document.get("rules", ()))) - RULES)
+    if unknown:
+        raise ValueError(f"lexicon revision {document.get('revision')}: unknown reading rules "
+                         f"{', '.join(unknown)} (known: {', '.join(sorted(RULES))})")
     roles = tuple(Sense(name, tuple(phrase(str(p)) for p in words), frozenset())
                   for name, words in document["roles"].items())
     return Lexicon(
@@ -106,4 +117,6 @@ def build(document: dict[str, Any]) -> Lexicon:
         outside=tuple(phrase(str(p)) for p in document["outside"]),
         exclusions=tuple(phrase(str(p)) for p in document["exclusions"]),
         exits=tuple(phrase(str(p)) for p in document["exits"]),
+        rules=frozenset(str(r) for r in document.get("rules", ())),
+        requests=tuple(phrase(str(p)) for p in document.get("requests", ())),
     )
