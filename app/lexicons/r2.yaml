@@ -24,8 +24,12 @@ revision: 2
 # datums - S's datum ids are a datum reference frame ("to A-P|A-B"), or after a face word the
 # face ("datum face A-P"), a letter before '=' or a number is a coordinate ("u=32"), and the
 # part's own designation ("L2A") is the part; concept-roles - words saying what features are
-# for ("all four", "mounting") before S's name for them say which of them
-rules: [narrative, landmarks, sentences, coordination, anaphora, datums, concept-roles]
+# for ("all four", "mounting") before S's name for them say which of them; geometry - "the hole
+# opposite H3", "next to H1", "in line with hole 2" narrow by S's basic locations; apposition -
+# references alone after a request, on faces it already names ("..., the inner face with the
+# counterbores on it"), say again which face is meant
+rules: [narrative, landmarks, sentences, coordination, anaphora, datums, concept-roles,
+        geometry, apposition]
 
 # the words that make a sentence a request (they are neutral as well)
 requests: [check, verify, inspect, measure, confirm, make sure, ensure, test, look, see, tell,

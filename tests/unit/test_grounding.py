@@ -229,6 +229,12 @@ def test_a_revision_naming_an_unknown_reading_rule_is_refused() -> None:
      {"A-FLAT", "H4-POS"}),
     # a range of feature ids
     ("cube-l1", "position of H1 thru H3", {"H1-POS", "H2-POS", "H3-POS"}),
+    # geometry, from S's basic locations (H1 8,8; H2 32,8; H3 32,32; H4 8,32 on face A)
+    ("cube-l1", "diameter of the hole next to H1", {"H2-DIA", "H4-DIA"}),
+    ("cube-l1", "the hole diagonally opposite H1: where is it?", {"H3-POS"}),
+    ("cube-l1", "diameter of the holes in line with H2", {"H1-DIA", "H3-DIA"}),
+    # apposition: the same face said again is not a request for everything on it
+    ("cube-l1", "Check face A for warping, the face with the four bolt holes.", {"A-FLAT"}),
 ])
 def test_revision_2_reads_landmarks_anaphora_datums_and_ranges(workpiece: str, text: str,
                                                               expected: set[str]) -> None:
@@ -257,3 +263,12 @@ def test_a_function_word_waiting_for_a_feature_ends_with_its_sentence() -> None:
     assert "assembly_ready" in out.concepts
     # in r1 'bolt onto' waited past the full stop and only narrowed the next sentence's holes
     assert "assembly_ready" not in grounder_at(1, "block-l2a").ground(text).concepts
+
+
+def test_a_list_after_a_request_is_never_read_as_saying_its_face_again() -> None:
+    # "H2, and H4": H4 is another feature on the same face, not H2's face said again
+    g = grounder_at(2, "block-l2a")
+    out = g.ground("Position of H2, and H4.")
+    assert {"H2-POS", "H4-POS"} <= set(expand(g.ix, out.concepts, out.requirements))
+    out = g.ground("Position of H2, H4 as well.")
+    assert {"H2-POS", "H4-POS"} <= set(expand(g.ix, out.concepts, out.requirements))

@@ -1401,8 +1401,15 @@ class _Reader:
                 continue
             if self._located_by(ref) and any(o.start < ref.start for o in others):
                 self._as_context(ref, "says which one the reference before it is")
+                if "geometry" in self.g.lex.rules:
+                    before = [o for o in refs if o is not ref and o.start < ref.start
+                              and o.features]
+                    if before:
+                        self._place_by(max(before, key=lambda o: o.start), ref)
                 continue
-            if self._after_preposition(ref) and any(self._contains(ref, o) for o in others):
+            if self._after_preposition(ref) and any(
+                    self._contains(ref, o) for o in others
+                    if not ("geometry" in self.g.lex.rules and self._located_by(o))):
                 self._as_context(ref)
                 continue
             keep.append(ref)
@@ -1416,6 +1423,74 @@ class _Reader:
                 self.explain(m, "context", [str(m.value)], note="says where; not a target")
             req.concepts = [m for m in req.concepts if m.start not in drop_concepts]
         req.refs = keep
+
+    def _place_by(self, target: Reference, anchor: Reference) -> None:
+        """Narrow `target` by where its features lie from `anchor`'s, on the anchor's face, from
+        S's basic locations: "opposite", "across from" (the farthest, and those in line with
+        the anchor unless "diagonally"), "next to" (the nearest, and the nearest in line along
+        each edge direction), "in line with" (sharing a coordinate). Only ever narrows to a
+        non-empty set; a relation it cannot read leaves the target as it was."""
+        i = anchor.start - 1
+        while i >= 0 and self.toks[i].text in ("the", "a", "an", "its", "their", "this", "to",
+                                               "from", "with", "of"):
+            i -= 1
+        word = self.toks[i].text if i >= 0 else ""
+        diagonal = word in ("diagonal", "diagonally") or (
+            i > 0 and self.toks[i - 1].text in ("diagonal", "diagonally"))
+        features = self.g.ix.features
+
+        def at(f: str) -> tuple[float, float] | None:
+            x = features[f]
+            if x.center_u_mm is None or x.center_v_mm is None:
+                return None
+            return x.center_u_mm, x.center_v_mm
+
+        anchors = [(f, at(f)) for f in anchor.features if at(f) is not None]
+        if len(anchors) != 1:
+            return
+        a_id, a = anchors[0]
+        assert a is not None
+        cands = {f: at(f) for f in target.features if f != a_id
+                 and features[f].region == features[a_id].region and at(f) is not None}
+        if not cands:
+            return
+
+        def dist(f: str) -> float:
+            p = cands[f]
+            assert p is not None
+            return float(((p[0] - a[0]) ** 2 + (p[1] - a[1]) ** 2) ** 0.5)
+
+        def inline(f: str) -> bool:
+            p = cands[f]
+            assert p is not None
+            return abs(p[0] - a[0]) < 0.5 or abs(p[1] - a[1]) < 0.5
+
+        chosen: set[str] = set()
+        if word in ("opposite", "across", "diagonal", "diagonally", "furthest", "farthest"):
+            far = max(dist(f) for f in cands)
+            chosen = {f for f in cands if dist(f) >= far - 0.5}
+            if not diagonal and word not in ("furthest", "farthest"):
+                chosen |= {f for f in cands if inline(f)}
+        elif word in ("next", "beside", "adjacent", "nearest", "closest", "neighbouring",
+                      "neighboring"):
+            near = min(dist(f) for f in cands)
+            chosen = {f for f in cands if dist(f) <= near + 0.5}
+            for axis in (0, 1):
+                for sign in (-1, 1):
+                    row = [f for f in cands if inline(f)
+                           and sign * (cands[f][axis] - a[axis]) > 0.5]  # type: ignore[index]
+                    if row:
+                        chosen.add(min(row, key=dist))
+        elif word in ("line", "inline"):
+            chosen = {f for f in cands if inline(f)}
+        if not chosen or chosen == target.features:
+            return
+        target.features = chosen
+        for n, sp in enumerate(self.spans):
+            if sp.role == "feature" and sp.start == self.toks[target.start].start:
+                self.spans[n] = Span(sp.text, sp.start, sp.end, sp.role, tuple(sorted(chosen)),
+                                     "; ".join(x for x in (sp.note, f"{word} {a_id}, from S's "
+                                               "basic locations") if x))
 
     def _as_context(self, ref: Reference, note: str = "says where; not a target") -> None:
         for i, sp in enumerate(self.spans):
@@ -1462,8 +1537,43 @@ class _Reader:
             out.append(req)
             i += 1
         out = self._topics(out)
+        if "apposition" in self.g.lex.rules:
+            out = self._appositions(out)
         for req in out:
             self._drop_context(req)
+        return out
+
+    def _restates(self, ref: Reference, faces: set[str], features: set[str]) -> bool:
+        """Whether a reference names only what was named already: features among `features`,
+        or faces among `faces` (a face reference, not a feature on one of them)."""
+        if ref.features:
+            return ref.features <= features
+        return bool(ref.regions) and ref.regions <= faces
+
+    def _appositions(self, requests: list[_Request]) -> list[_Request]:
+        """"Check the upright for bow, the inner face with the counterbores on it", "Is the base
+        warped? I mean the inside face with the holes": references alone, right after a
+        request with characteristics, on faces that request already names, say again which
+        face is meant; they are not a request of their own (the request keeps its own, wider,
+        references, so nothing it named is lost)."""
+        out: list[_Request] = []
+        for req in requests:
+            prev = out[-1] if out else None
+            if prev is not None and self._targets_only(req) and prev.chars \
+                    and prev.ended_by in (",", ".", "?", "!", ";") \
+                    and not prev.functions and not prev.excluded:
+                mine = req.refs + self._concept_refs(req)
+                theirs = prev.refs + self._concept_refs(prev)
+                faces = set().union(*(self._hosts(r) for r in theirs)) if theirs else set()
+                feats = set().union(*(r.features for r in theirs)) if theirs else set()
+                if theirs and all(self._restates(r, faces, feats) for r in mine):
+                    for r in req.refs:
+                        self._as_context(r, "says again which face is meant")
+                    for m in req.concepts:
+                        self.explain(m, "context", [str(m.value)],
+                                     note="says again which face is meant")
+                    continue
+            out.append(req)
         return out
 
     def _targets_only(self, req: _Request) -> bool:
