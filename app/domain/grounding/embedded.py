@@ -1861,7 +1861,7 @@ class _Reader:
         """Whether a request of characteristics only continues the list the request before it
         ended with ("the four holes for size | and position"): that request named its
         references first and its characteristics last, and ended with 'and' or a comma."""
-        refs = prev.refs + [r for r in self._concept_refs(prev)]
+        refs = prev.refs + self._concept_refs(prev)
         return (prev.ended_by in ("and", ",", "&") and bool(prev.chars) and bool(refs)
                 and max(m.start for m in prev.chars) > max(r.start for r in refs))
 
