@@ -22,14 +22,20 @@ revision: 2
 # face", "that same hole" is the face or feature named last, "the first one" the first of the
 # features named last, and an ordinal that numbers no feature ("tell me first") is neutral;
 # datums - S's datum ids are a datum reference frame ("to A-P|A-B"), or after a face word the
-# face ("datum face A-P"), a letter before '=' or a number is a coordinate ("u=32"), and the
+# face ("datum face A-P"), a feature id range ("H1 thru H4") and "#1" opening an instruction
+# are features, a letter before '=' or a number is a coordinate ("u=32"), and the
 # part's own designation ("L2A") is the part; concept-roles - words saying what features are
 # for ("all four", "mounting") before S's name for them say which of them; geometry - "the hole
 # opposite H3", "next to H1", "in line with hole 2" narrow by S's basic locations; apposition -
 # references alone after a request, on faces it already names ("..., the inner face with the
-# counterbores on it"), say again which face is meant
+# counterbores on it"), say again which face is meant, and narrow the request to it; counts -
+# "the side with one groove" is the face carrying that many, and a count larger than the
+# features a reference can mean ("the four screw seats" where S inspects two) abstains;
+# symbols - the GD&T symbols are read (flatness, runout) or refused (the others), never
+# dropped; relations - "the inner face with the two counterbores": place and relation both
+# say which face
 rules: [narrative, landmarks, sentences, coordination, anaphora, datums, concept-roles,
-        geometry, apposition]
+        geometry, apposition, counts, symbols, relations]
 
 # the words that make a sentence a request (they are neutral as well)
 requests: [check, verify, inspect, measure, confirm, make sure, ensure, test, look, see, tell,
@@ -44,7 +50,7 @@ characteristics:
               planarity, plane, twist, twisted, dish, dished, cupped, wavy, waviness,
               level, true, trueness, bent, bend, distortion, distorted, "form", out of flat,
               rock, rocks, rocking, potato chip, potato chipped, potato chipping, saddle,
-              saddled, crowned, crown, hogged, out of true]
+              saddled, crowned, crown, hogged, out of true, "⏥"]
   position:
     selects: [true_position]
     phrases: [position, positional, true position, tp, where, located, location, locate,
@@ -93,7 +99,7 @@ characteristics:
     phrases: [coaxial, coaxiality, co axial, concentric, concentricity, runout, run out,
               centred, centered, centring, centering, aligned, alignment, run true, runs true,
               running true, same axis, on axis, axis, "◎", eccentric, eccentricity,
-              wobble]
+              wobble, "↗", "⌰"]
   parallelism:
     selects: [parallelism]
     phrases: [parallel, parallelism, "∥", skew, skewed, askew, run parallel]
@@ -159,8 +165,7 @@ roles:
   locating: [locate, locating, location, pin, dowel, datum, reference, pilot, register,
              registration, alignment, guide]
   sealing: [seal, sealing, o ring, oring, gasket, leak, pressure, fluid, port]
-  pattern: [pattern, circle, pcd, bolt circle, pitch circle, array, set, group, row, pair,
-            all four, all the, each, every]
+  pattern: [pattern, circle, pcd, bolt circle, pitch circle, array, set, group, row, pair]
 
 # region words: a face, and how people point at one
 regions:
@@ -229,7 +234,8 @@ outside: [roughness, surface roughness, finish, surface finish, ra, rz, texture,
           cleanliness, dirty, contamination, corrosion, rust, rusty, crack, cracked, porosity,
           torque, material, alloy, chamfer, chamfered, fillet, radius, radii, perpendicular,
           perpendicularity, squareness, angle, angularity, cylindricity, roundness,
-          straightness, volume, density, magnetic, weld, welded]
+          straightness, volume, density, magnetic, weld, welded, "⏤", "○", "⌭", "⌒", "⌓",
+          "∠", "⟂", "⌯", circularity, symmetry]
 
 # words that relate a region to features it carries ("the face with the bolt holes")
 relations: [with, carry, carries, carrying, have, has, having, hold, holding, contain, containing,

@@ -235,6 +235,10 @@ def test_a_revision_naming_an_unknown_reading_rule_is_refused() -> None:
     ("cube-l1", "diameter of the holes in line with H2", {"H1-DIA", "H3-DIA"}),
     # apposition: the same face said again is not a request for everything on it
     ("cube-l1", "Check face A for warping, the face with the four bolt holes.", {"A-FLAT"}),
+    # relations: a place word and a relation both say which face
+    ("bracket-l2b", "Is the inner face with the two counterbores flat?", {"U-FLAT"}),
+    # symbols: flatness by its GD&T symbol, which r1 dropped
+    ("block-l2a", "⏥ on face A", {"A-FLAT"}),
 ])
 def test_revision_2_reads_landmarks_anaphora_datums_and_ranges(workpiece: str, text: str,
                                                               expected: set[str]) -> None:
@@ -272,3 +276,33 @@ def test_a_list_after_a_request_is_never_read_as_saying_its_face_again() -> None
     assert {"H2-POS", "H4-POS"} <= set(expand(g.ix, out.concepts, out.requirements))
     out = g.ground("Position of H2, H4 as well.")
     assert {"H2-POS", "H4-POS"} <= set(expand(g.ix, out.concepts, out.requirements))
+
+
+@pytest.mark.parametrize(("workpiece", "text", "words"), [
+    # a count larger than the features meant: not the features S names so
+    ("cube-l1", "diameter of the six bolt holes", "'six bolt holes': S declares 4"),
+    # the four screw seats S declares but does not inspect, not its two inspected counterbores
+    ("cylinder-l2b", "Check the counterbore sizes on the four screw seats.",
+     "S inspects no such characteristic there"),
+    # the bore of a counterbore is its inner bore: its depth is not the seat's
+    ("stepped-l1", "depth of the bore under counterbore 2", "'depth' of 'counterbore 2'"),
+    # a GD&T symbol of what no specification inspects is refused, not dropped
+    ("block-l2a", "⟂ of face A to face B", "'⟂'"),
+])
+def test_revision_2_abstains_on_counts_parts_and_symbols_it_cannot_attach(
+        workpiece: str, text: str, words: str) -> None:
+    out = grounder_at(2, workpiece).ground(text)
+    assert out.abstained is not None and words in out.abstained
+
+
+def test_a_size_before_a_feature_is_not_a_count() -> None:
+    g = grounder_at(2, "stepped-l2a")
+    out = g.ground("Counterbore 2: check the ⌀6 clearance hole and the ⌀10 counterbore.")
+    assert out.abstained is None, out.abstained
+    assert "CB2-OD" in set(expand(g.ix, out.concepts, out.requirements))
+
+
+def test_r1_still_drops_the_symbols_it_never_knew() -> None:
+    # what r1 grounded stays as recorded: the symbol is no token to it
+    out = grounder_at(1, "block-l2a").ground("⏥ on face A")
+    assert "⏥" not in {s.text for s in out.explanation}

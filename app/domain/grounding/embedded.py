@@ -32,7 +32,15 @@ from lemminflect import getAllLemmas
 from rapidfuzz.distance import OSA
 
 from app.domain.grounding.lexicon import Lexicon
-from app.domain.grounding.text import Phrase, Token, forms_of, matches_at, phrase, tokens
+from app.domain.grounding.text import (
+    GDT_SYMBOLS,
+    Phrase,
+    Token,
+    forms_of,
+    matches_at,
+    phrase,
+    tokens,
+)
 from app.domain.spec import Specification, SpecIndex
 from app.domain.spec.model import Requirement
 
@@ -332,8 +340,10 @@ class Grounder:
 
     def ground(self, instruction: str) -> EmbeddedGrounding:
         """Ground one instruction (never raises for any text)."""
-        raw = tokens(instruction)
-        if not any(t.text.isalnum() or t.text in "⌀⌖◎∥" for t in raw):
+        symbols = "symbols" in self.lex.rules
+        raw = tokens(instruction, symbols=symbols)
+        if not any(t.text.isalnum() or t.text in "⌀⌖◎∥" or (symbols and t.text in GDT_SYMBOLS)
+                   for t in raw):
             return self._abstain(instruction, (), "the instruction is empty", ())
         toks, fixed = self._correct(raw)
         mentions = self._mentions(toks)
@@ -359,6 +369,7 @@ class _Request:
     excluded: bool = False      # after "except": inspected all the same, never a quantifier
     direct: list[Mention] = field(default_factory=list)     # requirement ids ("B-FLAT")
     ended_by: str = ""          # the separator that closed it
+    inner: bool = False         # "the bore of CB2": a counterbore's inner bore is meant
 
 
 class _Reader:
@@ -375,6 +386,7 @@ class _Reader:
         self.last_number: int | None = None  # and the number it ended with
         self.last_features: set[str] = set()
         self.last_regions: set[str] = set()  # the faces of the last face reference
+        self.problems: list[str] = []       # what makes the grounding abstain, said so
         self.adding = False                 # "including", "as well as", "plus" seen
         self.used: set[int] = set()         # mention indexes consumed
 
@@ -589,6 +601,12 @@ class _Reader:
                     requests[-1].refs.append(hosted)
                     k += 2
                     continue
+                if "counts" in g.lex.rules and feats and \
+                        g.ix.concepts[str(m.value)].kind in ("feature", "group"):
+                    # "the six bolt holes" where S has four: not the features S names so
+                    before = self._count_before(k)
+                    if before is not None and before > len(feats):
+                        self._counted(set(feats), before, k, k + 1)     # notes the problem
                 if pending_roles and "concept-roles" in g.lex.rules and \
                         g.ix.concepts[str(m.value)].kind in ("feature", "group"):
                     for j in pending_roles:
@@ -963,7 +981,8 @@ class _Reader:
                 end = j + 1
         elif first.kind in ("number", "number_word") or self.toks[first.start].text == "#":
             j = k + 1 if first.kind == "number_word" else k
-            if j < len(ms) and ms[j].kind == "number" and k > 0 and \
+            opening = k > 0 or "datums" in g.lex.rules      # r2: "#1 position" too
+            if j < len(ms) and ms[j].kind == "number" and opening and \
                     (self.toks[ms[k].start].text == "#" or first.kind == "number_word"):
                 numbers, end = self._number_list(j)
                 number = numbers[0]
@@ -1028,6 +1047,8 @@ class _Reader:
                 plain = self._of_type(feats, "hole")
                 if len(plain) == before:
                     feats = plain
+            if before is not None and "counts" in g.lex.rules and number is None:
+                feats = self._counted(feats, before, start, end)
         if not feats:
             return None, k
         for r in roles:
@@ -1067,6 +1088,33 @@ class _Reader:
         ids = {f for f in self.g.ix.features if f in wanted}
         self.used.update(range(k, j + 1))
         return ids, j + 1
+
+    def _counted(self, feats: set[str], count: int, start: int, end: int) -> set[str]:
+        """"the four screw seats": of the features a reference can mean, the one set of
+        `count` alike (same face, type and size) if there is exactly one; more asked for than
+        there are is a problem the grounding abstains on."""
+        m = self.mentions[start]
+        j = start - 1
+        while j >= 0 and self.mentions[j].kind in ("modifier", "role", "place", "function"):
+            j -= 1
+        n = self.mentions[j].start
+        if (n > 0 and self.toks[n - 1].text in ("⌀", "ø", "m", "r", "#", "x")) or (
+                self.toks[m.start].text in ("mm", "millimetre", "millimeter")):
+            return feats        # "the ⌀10 counterbore", "M6 holes": a size, not a count
+        if len(feats) < count:
+            text = self.span_text(self.mentions[start].start, self.mentions[end - 1].end)[0]
+            self.problems.append(f"'{self.toks[self.mentions[start].start - 1].text} {text}': "
+                                 f"S declares {len(feats)} such features")
+            return feats
+        if len(feats) == count:
+            return feats
+        groups: dict[tuple[object, ...], set[str]] = {}
+        for f in feats:
+            x = self.g.ix.features[f]
+            groups.setdefault((x.region, x.type, x.diameter_mm, x.outer_diameter_mm,
+                               x.width_mm), set()).add(f)
+        fits = [g for g in groups.values() if len(g) == count]
+        return fits[0] if len(fits) == 1 else feats
 
     def _number_list(self, j: int) -> tuple[list[int], int]:
         """Numbers from mention j on: "3 and 4", "1, 2 & 3", "1 through 4", "1-4" (a range:
@@ -1161,6 +1209,14 @@ class _Reader:
                 end = nxt + 1 if regions else end
             if not regions and place_words:
                 regions = self._regions_by_place(place_words)
+                if regions and "relations" in g.lex.rules:
+                    # "the inner face with the two counterbores": the place and the relation
+                    # both say which face (the relation's faces, where they are among the
+                    # place's; else both)
+                    rel = self._relation(end)
+                    if rel is not None:
+                        hosted, end = rel
+                        regions = (regions & hosted) or (regions | hosted)
             if not regions:
                 # by relation: "the face that carries the bolt holes", "the end with the O-ring
                 # groove"
@@ -1268,6 +1324,13 @@ class _Reader:
                 return None
             del self.spans[saved:]
             hosts = {self.g.ix.features[f].region for f in ref.features}
+            counts = [int(ms[i].value) for i in range(k, j)  # type: ignore[call-overload]
+                      if ms[i].kind == "number"]
+            if "counts" in self.g.lex.rules and len(counts) == 1:
+                # "the side with only one groove": the faces carrying that many of them
+                exact = {h for h in hosts if sum(self.g.ix.features[f].region == h
+                                                 for f in ref.features) == counts[0]}
+                hosts = exact or hosts
             e = end
             while e < len(ms) and ms[e].kind in ("neutral", "modifier"):
                 e += 1
@@ -1395,6 +1458,10 @@ class _Reader:
                 # "the through hole of CB2", "the bore in counterbore one": the feature word
                 # names a part of the feature that follows
                 self._as_context(ref, "names a part of what follows")
+                if "counts" in self.g.lex.rules and all(
+                        self.g.ix.features[f].type == "counterbore"
+                        for o in part_of for f in o.features):
+                    req.inner = True    # of a counterbore: its inner bore
                 continue
             if ref.bare and others:
                 self._as_context(ref)
@@ -1437,6 +1504,22 @@ class _Reader:
         word = self.toks[i].text if i >= 0 else ""
         diagonal = word in ("diagonal", "diagonally") or (
             i > 0 and self.toks[i - 1].text in ("diagonal", "diagonally"))
+        chosen: set[str] = set()
+        for a_id in sorted(anchor.features):
+            # several anchors ("#2": hole 2 and counterbore 2): what lies so from any of them
+            chosen |= self._placed(target, a_id, word, diagonal)
+        if not chosen or chosen == target.features:
+            return
+        target.features = chosen
+        for n, sp in enumerate(self.spans):
+            if sp.role == "feature" and sp.start == self.toks[target.start].start:
+                self.spans[n] = Span(sp.text, sp.start, sp.end, sp.role, tuple(sorted(chosen)),
+                                     "; ".join(x for x in (sp.note, f"{word} "
+                                               f"{', '.join(sorted(anchor.features))}, from "
+                                               "S's basic locations") if x))
+
+    def _placed(self, target: Reference, a_id: str, word: str, diagonal: bool) -> set[str]:
+        """The target's features that lie `word` from feature `a_id` on its face."""
         features = self.g.ix.features
 
         def at(f: str) -> tuple[float, float] | None:
@@ -1445,15 +1528,13 @@ class _Reader:
                 return None
             return x.center_u_mm, x.center_v_mm
 
-        anchors = [(f, at(f)) for f in anchor.features if at(f) is not None]
-        if len(anchors) != 1:
-            return
-        a_id, a = anchors[0]
-        assert a is not None
+        a = at(a_id)
+        if a is None:
+            return set()
         cands = {f: at(f) for f in target.features if f != a_id
                  and features[f].region == features[a_id].region and at(f) is not None}
         if not cands:
-            return
+            return set()
 
         def dist(f: str) -> float:
             p = cands[f]
@@ -1483,14 +1564,7 @@ class _Reader:
                         chosen.add(min(row, key=dist))
         elif word in ("line", "inline"):
             chosen = {f for f in cands if inline(f)}
-        if not chosen or chosen == target.features:
-            return
-        target.features = chosen
-        for n, sp in enumerate(self.spans):
-            if sp.role == "feature" and sp.start == self.toks[target.start].start:
-                self.spans[n] = Span(sp.text, sp.start, sp.end, sp.role, tuple(sorted(chosen)),
-                                     "; ".join(x for x in (sp.note, f"{word} {a_id}, from S's "
-                                               "basic locations") if x))
+        return chosen
 
     def _as_context(self, ref: Reference, note: str = "says where; not a target") -> None:
         for i, sp in enumerate(self.spans):
@@ -1543,6 +1617,28 @@ class _Reader:
             self._drop_context(req)
         return out
 
+    def _narrow_to(self, req: _Request, said: list[Reference]) -> None:
+        """An apposition says which of what the request named it means ("the shallow groove
+        on the long side, the side with only one groove"): the request's references keep what
+        lies in it, where that leaves any."""
+        faces = set().union(*(r.regions for r in said if not r.features))
+        feats = set().union(*(r.features for r in said))
+        for ref in req.refs:
+            if ref.features:
+                keep = (ref.features & feats) if feats else {
+                    f for f in ref.features if self.g.ix.features[f].region in faces}
+                if keep and keep != ref.features:
+                    ref.features = keep
+                    self._retarget(ref, keep, "narrowed by the words after it")
+            elif ref.regions and faces and ref.regions & faces:
+                ref.regions = ref.regions & faces
+
+    def _retarget(self, ref: Reference, targets: set[str], note: str) -> None:
+        for n, sp in enumerate(self.spans):
+            if sp.role in ("feature", "region") and sp.start == self.toks[ref.start].start:
+                self.spans[n] = Span(sp.text, sp.start, sp.end, sp.role, tuple(sorted(targets)),
+                                     "; ".join(x for x in (sp.note, note) if x))
+
     def _restates(self, ref: Reference, faces: set[str], features: set[str]) -> bool:
         """Whether a reference names only what was named already: features among `features`,
         or faces among `faces` (a face reference, not a feature on one of them)."""
@@ -1567,6 +1663,8 @@ class _Reader:
                 faces = set().union(*(self._hosts(r) for r in theirs)) if theirs else set()
                 feats = set().union(*(r.features for r in theirs)) if theirs else set()
                 if theirs and all(self._restates(r, faces, feats) for r in mine):
+                    if "counts" in self.g.lex.rules:
+                        self._narrow_to(prev, mine)
                     for r in req.refs:
                         self._as_context(r, "says again which face is meant")
                     for m in req.concepts:
@@ -1681,7 +1779,7 @@ class _Reader:
         concepts: list[str] = []
         requirements: list[str] = []
         matched: dict[str, str] = {}
-        problems: list[str] = []
+        problems: list[str] = list(self.problems)
         everything = [r.id for r in g._reqs]
 
         def concept_ref(m: Mention) -> Reference:
@@ -1772,6 +1870,14 @@ class _Reader:
                     requirements += got
                 continue
             chars = self._chars(req.chars)
+            if req.inner:
+                # the inner bore's diameter and depth, not the seat's
+                inner = {c for c in chars if c not in ("diameter", "depth", "outer_diameter",
+                                                       "seat_depth")}
+                inner |= {"inner_diameter" for c in chars if c == "diameter"}
+                inner |= {"inner_depth" for c in chars if c == "depth"}
+                if inner & {"inner_diameter", "inner_depth"}:
+                    chars = inner
             for m in req.concepts:
                 # "the diagonal hole spacing against its true positions": a concept named by a
                 # characteristic ("spacing") keeps it, whatever else the request asks of it

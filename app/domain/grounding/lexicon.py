@@ -18,7 +18,8 @@ from app.domain.grounding.text import Phrase, phrase
 SCHEMA = "frame-lexicon/1"
 # the reading rules a revision may turn on (app.domain.grounding.embedded reads them)
 RULES = frozenset({"narrative", "landmarks", "sentences", "coordination", "anaphora", "datums",
-                   "concept-roles", "geometry", "apposition"})
+                   "concept-roles", "geometry", "apposition", "counts",
+                   "symbols", "relations"})
 
 
 @dataclass(frozen=True)

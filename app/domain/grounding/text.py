@@ -16,6 +16,11 @@ from functools import cache
 from lemminflect import getAllLemmas
 
 _TOKEN = re.compile(r"[a-z]+\d+[a-z]?|[a-z]+(?:'[a-z]{1,2})?|\d+(?:\.\d+)?|[⌀ø⌖◎∥#\".,;:!?&]")
+# GD&T symbols beyond the four r1 knew (flatness, straightness, circularity, cylindricity,
+# profiles, angularity, perpendicularity, runouts, symmetry): kept as tokens when a lexicon
+# revision reads them (rule `symbols`), so a symbol is read or refused, never dropped
+GDT_SYMBOLS = "⏥⏤○⌭⌒⌓∠⟂↗⌰⌯"
+_TOKEN_SYMBOLS = re.compile(_TOKEN.pattern[:-2] + GDT_SYMBOLS + "]")
 _SYMBOLS = {"⌀": "⌀", "ø": "⌀"}
 
 
@@ -58,20 +63,21 @@ def forms_of(word: str) -> frozenset[str]:
     return frozenset(out)
 
 
-def tokens(text: str) -> list[Token]:
-    """The instruction's tokens in order."""
+def tokens(text: str, symbols: bool = False) -> list[Token]:
+    """The instruction's tokens in order (`symbols`: the GD&T symbols of GDT_SYMBOLS too)."""
     # same-length rewrites, so spans stay the instruction's own: a spaced dash separates
     # like a semicolon ("hole 4 on the collar end - diameter")
     lowered = re.sub(r"(?<=\s)[-–—](?=\s)", ";",
                      text.lower().replace("_", " ").replace("’", "'"))
+    pattern = _TOKEN_SYMBOLS if symbols else _TOKEN
     return [Token(m.group(0), m.start(), m.end(), forms_of(m.group(0)))
-            for m in _TOKEN.finditer(lowered)]
+            for m in pattern.finditer(lowered)]
 
 
 @cache
 def phrase(text: str) -> Phrase:
     """A lexicon phrase, lemmatised as instructions are."""
-    words = tuple(t.text for t in tokens(text))
+    words = tuple(t.text for t in tokens(text, symbols=True))
     return Phrase(text, words, tuple(forms_of(w) for w in words))
 
 
