@@ -68,7 +68,7 @@ characteristics:
               diameters, across flats]
   outer_diameter:
     selects: [outer_diameter]
-    phrases: [outer diameter, outside diameter, od, counterbore diameter, seat diameter,
+    phrases: [outer diameter, outside diameter, od, seat diameter,
               head diameter, big diameter, large diameter, outer dia, outside dia, big dia,
               large dia]
   inner_diameter:
@@ -90,7 +90,7 @@ characteristics:
     phrases: [depth, deep, how deep, deepness, shallow, sink, sunk, deep enough]
   seat_depth:
     selects: [seat_depth]
-    phrases: [seat depth, counterbore depth, spotface depth, shoulder depth, seat height]
+    phrases: [seat depth, spotface depth, shoulder depth, seat height]
   height:
     selects: [step_height]
     phrases: [height, how high, how tall, rise, step height, step down, step up]

@@ -239,6 +239,14 @@ def test_a_revision_naming_an_unknown_reading_rule_is_refused() -> None:
     ("bracket-l2b", "Is the inner face with the two counterbores flat?", {"U-FLAT"}),
     # symbols: flatness by its GD&T symbol, which r1 dropped
     ("block-l2a", "⏥ on face A", {"A-FLAT"}),
+    # a place word before a modifier still names the face ("the upright dead flat")
+    ("bracket-l2b", "Is the front of the upright dead flat?", {"U-FLAT"}),
+    # a band S inspects nothing on, with a face word, is the end it is next to
+    ("cylinder-l2b", "hole 4 on the collar end: diameter", {"H4-DIA"}),
+    # the seat of a counterbore is its seat, not its inner bore
+    ("bracket-l2a", "Is the seat of counterbore two deep enough?", {"CB2-SEAT"}),
+    # "counterbore diameters" is both of them, never the outer one alone
+    ("cylinder-l2b", "counterbore diameters, CB1", {"CB1-OD", "CB1-ID"}),
 ])
 def test_revision_2_reads_landmarks_anaphora_datums_and_ranges(workpiece: str, text: str,
                                                               expected: set[str]) -> None:

@@ -824,6 +824,15 @@ class _Reader:
         """A place word right before a feature word ("the big bore", "the top hole") that is
         not also a role: it says which feature, the feature word says what."""
         nxt = self._next_content(k)
+        if "relations" in self.g.lex.rules:
+            # past the modifiers ("the top big hole"), a feature word; not "the upright dead
+            # flat", where the place names the face
+            j = k
+            while nxt is not None and nxt.kind == "modifier":
+                j = self.mentions.index(nxt, j + 1)
+                nxt = self._next_content(j)
+            return (nxt is not None and nxt.kind == "ftype"
+                    and self._as_role(self.mentions[k]) is None)
         return (nxt is not None and nxt.kind in ("ftype", "modifier")
                 and self._as_role(self.mentions[k]) is None)
 
@@ -1142,6 +1151,10 @@ class _Reader:
             break
         return numbers, end
 
+    def _mention_at(self, token: int) -> int:
+        """The index of the mention covering token position `token`."""
+        return next(i for i, m in enumerate(self.mentions) if m.start <= token < m.end)
+
     def _word_sense(self, k: int, end: int) -> str | None:
         """The feature sense of the feature word in mentions [k, end)."""
         for m in self.mentions[k:end]:
@@ -1236,6 +1249,9 @@ class _Reader:
             if nxt < len(ms) and ms[nxt].kind == "region_word":
                 end = nxt + 1
             regions = self._regions_by_place(words)
+        if regions and "relations" in g.lex.rules and any(
+                ms[i].kind == "region_word" for i in range(start, end)):
+            regions = self._beside_uninspected(regions)
         if not regions:
             return None, k
         if probe:
@@ -1249,6 +1265,17 @@ class _Reader:
                                self._fix_note(ms[start].start, ms[end - 1].end)))
         return Reference(set(), regions, None, ms[start].start, ms[end - 1].end, text,
                          bare, from_place=bool(place_words) or m.kind == "place"), end
+
+    def _beside_uninspected(self, regions: set[str]) -> set[str]:
+        """"the collar end": a band S inspects nothing on, with a face word, is the end its
+        description says it is next to (a region id in the description)."""
+        inspected = set().union(*self.g._constituent_regions.values())
+        if regions & inspected:
+            return regions
+        beside = {rid for r in regions for rid in self.g.ix.regions
+                  if rid not in regions and re.search(rf"\b{re.escape(rid)}\b",
+                                                      self.g.ix.regions[r].description)}
+        return beside or regions
 
     def _relation(self, k: int) -> tuple[set[str], int] | None:
         """After a region word: "that carries | with | has ... <feature reference>" -> the
@@ -1458,9 +1485,10 @@ class _Reader:
                 # "the through hole of CB2", "the bore in counterbore one": the feature word
                 # names a part of the feature that follows
                 self._as_context(ref, "names a part of what follows")
-                if "counts" in self.g.lex.rules and all(
-                        self.g.ix.features[f].type == "counterbore"
-                        for o in part_of for f in o.features):
+                if "counts" in self.g.lex.rules and self._word_sense(
+                        self._mention_at(ref.start), self._mention_at(ref.end - 1) + 1) == "hole" \
+                        and all(self.g.ix.features[f].type == "counterbore"
+                                for o in part_of for f in o.features):
                     req.inner = True    # of a counterbore: its inner bore
                 continue
             if ref.bare and others:
