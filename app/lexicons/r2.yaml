@@ -142,8 +142,13 @@ features:
   hole:
     types: [hole, counterbore]
     phrases: [hole, bore, drilled hole, opening, port, thru hole, through hole,
-              blind hole, orifice, passage, bore hole, through bore, plain hole, plain bore,
+              blind hole, orifice, passage, bore hole, through bore,
               clearance hole, clearance bore, clearance holes]
+  plain_hole:
+    # a hole that is only a hole: not a counterbore
+    types: [hole]
+    phrases: [plain hole, plain bore, simple hole, plain drilled hole, plain through hole,
+              non counterbored hole, uncounterbored hole]
   counterbore:
     types: [counterbore]
     phrases: [counterbore, counterbored, counter bore, c bore, cbore, spot face, spotface,

@@ -245,6 +245,9 @@ def test_a_revision_naming_an_unknown_reading_rule_is_refused() -> None:
     ("cylinder-l2b", "hole 4 on the collar end: diameter", {"H4-DIA"}),
     # the seat of a counterbore is its seat, not its inner bore
     ("bracket-l2a", "Is the seat of counterbore two deep enough?", {"CB2-SEAT"}),
+    # a plain hole is not a counterbore
+    ("stepped-l1", "Measure the diameter of both plain holes on the top face.",
+     {"H1-DIA", "H2-DIA"}),
     # "counterbore diameters" is both of them, never the outer one alone
     ("cylinder-l2b", "counterbore diameters, CB1", {"CB1-OD", "CB1-ID"}),
 ])
