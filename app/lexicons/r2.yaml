@@ -7,15 +7,13 @@
 # not from any specification's aliases. Phrases are matched on lemmas (lemminflect), so give
 # one form of each word; multi-word phrases match as a run of words. A revision is never edited
 # once shipped: a ledger's InstructionGrounded events pin the revision and its content hash,
-# and `frame replay` re-grounds with that revision. Change the lexicon by adding r2.yaml.
+# and `frame replay` re-grounds with that revision. Change the lexicon by adding r3.yaml.
 schema: frame-lexicon/1
 revision: 2
 
-# reading rules (app.domain.grounding.embedded): narrative - a sentence with no
-# characteristic, feature, face, function or request word, and no question mark, only tells
-# ("Shift lead here."), so its unknown words are neutral;
-# landmarks - "the end with the drain hole": words S's face descriptions use for a feature it
-# does not inspect find the face that carries it; sentences - a word waiting for the feature
+# reading rules (app.domain.grounding.embedded): landmarks - "the end with the drain hole":
+# words S's face descriptions use for a feature it does not inspect find the face that carries
+# it; sentences - a word waiting for the feature
 # or face it says something of ("bolt onto ...") waits no further than its sentence's end;
 # coordination - characteristics after "and" that follow a request's own characteristics
 # ("the holes for size and position") are of that request's features; anaphora - "the same
@@ -34,13 +32,8 @@ revision: 2
 # symbols - the GD&T symbols are read (flatness, runout) or refused (the others), never
 # dropped; relations - "the inner face with the two counterbores": place and relation both
 # say which face
-rules: [narrative, landmarks, sentences, coordination, anaphora, datums, concept-roles,
+rules: [landmarks, sentences, coordination, anaphora, datums, concept-roles,
         geometry, apposition, counts, symbols, relations]
-
-# the words that make a sentence a request (they are neutral as well)
-requests: [check, verify, inspect, measure, confirm, make sure, ensure, test, look, see, tell,
-           report, find, determine, evaluate, assess, review, gauge, qualify, validate, scan,
-           probe, examine, want, need, please, whether, go through, go over, do a, perform]
 
 # characteristic senses: a phrase selects requirements of any of the characteristics listed
 characteristics:

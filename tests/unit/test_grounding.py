@@ -194,19 +194,21 @@ def grounder_at(revision: int, workpiece: str = "cube-l1") -> Grounder:
 
 def test_revision_1_reads_as_it_did_and_revision_2_turns_on_its_rules() -> None:
     # the rules are the revision's: a ledger grounded with r1 re-reads exactly as recorded
-    text = "The night crew mentioned it. Check the flatness of face B."
+    text = "Flatness of datum face A-P."
     assert lexicons.load(1).rules == frozenset()
-    assert grounder_at(1).ground(text).abstained is not None
-    r2 = grounder_at(2).ground(text)
+    r1 = grounder_at(1, "block-l2a").ground(text)
+    assert r1.abstained is not None and "'P'" in r1.abstained
+    g = grounder_at(2, "block-l2a")
+    r2 = g.ground(text)
     assert r2.abstained is None and r2.lexicon.startswith("r2:")
-    assert set(expand(grounder_at(2).ix, r2.concepts, r2.requirements)) == {"B-FLAT"}
-    said = [s for s in r2.explanation if s.text == "crew"]
-    assert said and said[0].note == "in a sentence that asks for nothing"
+    assert set(expand(g.ix, r2.concepts, r2.requirements)) == {"A-FLAT"}
+    said = [s for s in r2.explanation if s.text == "P"]
+    assert said and said[0].note == "with the letter before it, a datum of S"
 
 
 def test_a_question_keeps_its_unknown_words_and_abstains_on_them() -> None:
-    out = grounder_at(2).ground("Shift lead here. Is it wobbly?")
-    assert out.abstained is not None and out.unexplained == ("wobbly",)
+    out = grounder_at(2).ground("The night crew mentioned it. Is it wobbly?")
+    assert out.abstained is not None and "wobbly" in out.unexplained
 
 
 def test_a_revision_naming_an_unknown_reading_rule_is_refused() -> None:

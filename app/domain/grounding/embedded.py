@@ -53,10 +53,6 @@ _ADDITIONS = frozenset({"including", "include", "includes", "as well as", "along
                         "also"})
 _FEATURE_PREPOSITIONS = frozenset({"on", "of", "in", "at", "from", "near", "by", "across"})
 _DECIMAL = re.compile(r"^\d+\.\d+$")
-# mention kinds that make a sentence ask for something (the narrative rule)
-_CONTENT = frozenset({"char", "ftype", "feature_id", "region_id", "region_word", "place",
-                      "concept", "function", "outside", "requirement", "exclusion",
-                      "ordinal", "exit"})
 
 
 @dataclass(frozen=True)
@@ -607,12 +603,16 @@ class _Reader:
                     before = self._count_before(k)
                     if before is not None and before > len(feats):
                         self._counted(set(feats), before, k, k + 1)     # notes the problem
-                if pending_roles and "concept-roles" in g.lex.rules and \
-                        g.ix.concepts[str(m.value)].kind in ("feature", "group"):
-                    for j in pending_roles:
+                if (pending_roles or pending_places) and "concept-roles" in g.lex.rules and \
+                        g.ix.concepts[str(m.value)].kind in ("feature", "group", "region"):
+                    # "all four bolt holes", "the datum face A": they say which of it
+                    for j in pending_roles + pending_places:
                         self.used.add(j)
-                        self.explain(ms[j], "modifier", note=f"says which of {m.value}")
-                    pending_roles = []
+                        if ms[j].kind == "function":
+                            requests[-1].functions.append(ms[j])    # "bolt onto the face"
+                        else:
+                            self.explain(ms[j], "modifier", note=f"says which of {m.value}")
+                    pending_roles, pending_places = [], []
                 numbered, k2 = self._concept_number(k)
                 if numbered is not None:
                     self.last_features = set(numbered.features)
@@ -734,12 +734,8 @@ class _Reader:
             if m.kind == "function":
                 requests[-1].functions.append(m)
                 self.used.add(k)
-        narrative = self._narrative() if "narrative" in g.lex.rules else set()
         for k, m in enumerate(ms):
             if k not in self.used:
-                if k in narrative:
-                    self.explain(m, "neutral", note="in a sentence that asks for nothing")
-                    continue
                 text, _, _ = self.span_text(m.start, m.end)
                 self.unexplained.append(text)
         return self._resolve([r for r in requests if r.chars or r.refs or r.functions
@@ -790,35 +786,6 @@ class _Reader:
         self.spans.append(Span(text, a, b, "region" if ref.regions else "feature",
                                tuple(sorted(targets)), "the one named before"))
         return ref
-
-    def _narrative(self) -> set[int]:
-        """The mentions of sentences that only tell ("Shift lead here.", "Screw heads sat proud
-        on the last batch."): no characteristic, feature, face, concept, function or request
-        word, and no question mark. Their unknown words name nothing to inspect; a sentence
-        that asks anything keeps every unknown word, and the instruction abstains on it."""
-        out: set[int] = set()
-        sentence: list[int] = []
-        asking = False
-
-        def close(question: bool) -> None:
-            nonlocal asking
-            if sentence and not asking and not question:
-                out.update(sentence)
-            sentence.clear()
-            asking = False
-
-        for k, m in enumerate(self.mentions):
-            text = self.toks[m.start].text
-            if m.kind == "sep" and text in (".", "!", "?", ";"):
-                close(text == "?")
-                continue
-            sentence.append(k)
-            if m.kind in _CONTENT or any(matches_at(self.toks, i, p)
-                                         for i in range(m.start, m.end)
-                                         for p in self.g.lex.requests):
-                asking = True
-        close(False)
-        return out
 
     def _before_feature(self, k: int) -> bool:
         """A place word right before a feature word ("the big bore", "the top hole") that is

@@ -17,7 +17,7 @@ from app.domain.grounding.text import Phrase, phrase
 
 SCHEMA = "frame-lexicon/1"
 # the reading rules a revision may turn on (app.domain.grounding.embedded reads them)
-RULES = frozenset({"narrative", "landmarks", "sentences", "coordination", "anaphora", "datums",
+RULES = frozenset({"landmarks", "sentences", "coordination", "anaphora", "datums",
                    "concept-roles", "geometry", "apposition", "counts",
                    "symbols", "relations"})
 
@@ -53,10 +53,8 @@ class Lexicon:
     outside: tuple[Phrase, ...]
     exclusions: tuple[Phrase, ...]
     exits: tuple[Phrase, ...]
-    # reading rules a revision turns on (none in r1, so r1 reads as it always did), and the
-    # words that make a sentence a request (check, measure, ...: they are neutral as well)
+    # reading rules a revision turns on (none in r1, so r1 reads as it always did)
     rules: frozenset[str] = frozenset()
-    requests: tuple[Phrase, ...] = ()
 
     @property
     def label(self) -> str:
@@ -119,5 +117,4 @@ def build(document: dict[str, Any]) -> Lexicon:
         exclusions=tuple(phrase(str(p)) for p in document["exclusions"]),
         exits=tuple(phrase(str(p)) for p in document["exits"]),
         rules=frozenset(str(r) for r in document.get("rules", ())),
-        requests=tuple(phrase(str(p)) for p in document.get("requests", ())),
     )
