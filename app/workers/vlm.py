@@ -261,7 +261,8 @@ class OpenAIChatGrounder(ChatCompletions):
 
     def ground(self, instruction: str, spec: Specification,
                feedback: str | None = None) -> Proposal[list[Any]]:
-        """The concept ids the model proposes, as produced (the domain checks them against S)."""
+        """The concept ids the model proposes, as produced (the domain checks them against S),
+        with the span it cites for each."""
         user = (f"Instruction: {instruction}\n\nConcept vocabulary of specification "
                 f"'{spec.id}':\n{json.dumps(vocabulary(spec), indent=1)}")
         messages = [{"role": "system", "content": GROUNDING_PROMPT},
@@ -356,8 +357,9 @@ class VlmModels:
         self.grounder, self.matcher, self.blobs, self.catalog = grounder, matcher, blobs, catalog
         self.controller = controller
         # how the VLM's grounding meets the embedded reading: `union` takes both (recording
-        # both); otherwise a VLM scope missing what the embedded reading selects is asked
-        # again up to `checks` times, then the grounding abstains
+        # both); otherwise an answer missing what the embedded reading selects, or citing
+        # spans that do not account for it, is asked again up to `checks` times, then the
+        # grounding abstains
         self.union, self.checks = union, checks
 
     @classmethod
@@ -438,8 +440,7 @@ class VlmModels:
         words of the instruction that cover every characteristic and feature span the reading
         found. An answer failing either is asked again (naming the words and what they select)
         up to `checks` times, then the grounding abstains, naming them. With `union` both are
-        taken. Concept ids outside S are passed
-        on as produced for the episode to reject."""
+        taken. Concept ids outside S are passed on as produced for the episode to reject."""
         p = cmd.payload
         rev, instruction = p["specification"], p["instruction"]
         spec = self.catalog.get(rev).spec
@@ -466,7 +467,8 @@ class VlmModels:
             try:
                 concepts, _ = validate_proposal(proposal.value, (), index)
             except GroundingRejected:
-                break                       # passed on as produced: the episode rejects it
+                problems = Problems()       # passed on as produced: the episode rejects it
+                break
             if self.union:
                 return self._union(cmd, reading, embedded, proposal, list(concepts), started)
             missing = uncovered(reading, index, concepts)

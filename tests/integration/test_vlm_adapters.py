@@ -817,6 +817,21 @@ def test_a_vlm_scope_that_never_cites_the_characteristic_abstains_naming_it(
     assert "No concept you chose cites 'warping'" in again
 
 
+def test_an_unknown_id_after_a_reask_is_passed_on_for_the_episode_not_abstained_on(
+        fake: FakeChatServer, grounder: OpenAIChatGrounder, matcher: OpenAIChatRegionMatcher,
+        stored_cube: tuple[Any, str]) -> None:
+    container, rev = stored_cube
+    # the first answer cites too little; the answers to the re-ask name an id S lacks: that is
+    # the episode's to reject (GroundingRejected, re-grounded within its budget), not a reason
+    # left over from the first answer
+    fake.script("grounding", concepts("mounting_face", spans={"mounting_face": "the face"}))
+    fake.always("grounding", concepts("thread_M6"))
+    grounded = vlm_models(grounder, matcher, container).ground(ground_command(rev, WARPING))
+    assert isinstance(grounded, ev.InstructionGrounded)
+    assert grounded.abstained is None and grounded.concepts == ["thread_M6"]
+    assert [c["uncited"] for c in grounded.provenance["checks"]] == [["warping"]]
+
+
 def test_what_the_embedded_reading_refuses_is_not_sent_to_the_vlm_and_abstains(
         fake: FakeChatServer, grounder: OpenAIChatGrounder, matcher: OpenAIChatRegionMatcher,
         stored_cube: tuple[Any, str]) -> None:
