@@ -66,3 +66,25 @@ def _local_quadratic(t: np.ndarray, v: np.ndarray, h: float) -> np.ndarray:
         coef, *_ = np.linalg.lstsq(a, v[lo:hi] * np.sqrt(w), rcond=None)
         out[i] = coef[0]
     return out
+
+
+def time_at(log: CleanedLog, v_at: float, v_from: float | None = None) -> float | None:
+    """The instant the arm was at `v_at` mm, by the cleaned log (times and v increasing in the
+    sweep's direction: multiply v by -1 for a backward sweep).
+
+    Inside the logged v it is interpolated. The steady stretch begins at `v_from` (the range
+    kept, at the sweep's constant speed), and its first sample lies anywhere up to one sample
+    spacing past it; a point between the two is reached at that constant speed, so it is
+    extrapolated from the line through the stretch's first samples. None when `v_at` lies
+    anywhere else: before the steady stretch, or further from its samples than that."""
+    t, v = log.times, log.v
+    if len(t) < 2:
+        return None
+    if v[0] <= v_at <= v[-1]:
+        return float(np.interp(v_at, v, t))
+    step = float(v[1] - v[0])
+    if v_from is None or not (v_from <= v_at < v[0]) or not (0 < v[0] - v_at <= step):
+        return None
+    n = min(len(t), 5)
+    slope, intercept = np.polyfit(v[:n], t[:n], 1)
+    return float(slope * v_at + intercept)

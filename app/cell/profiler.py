@@ -50,7 +50,7 @@ import numpy as np
 from app.cell.config import CellConfig, Pose
 from app.cell.devices import DeviceFault, SweepArm
 from app.cell.ljx import LjxProfiler, TimedLjxBatch
-from app.cell.pose_log import CleanedLog, clean_pose_log
+from app.cell.pose_log import CleanedLog, clean_pose_log, time_at
 from app.domain.acquisition import AcquisitionPlan
 from app.domain.episode import events as ev
 from app.domain.episode.measurement import plan_from_dict
@@ -191,10 +191,12 @@ class CellProfiler:
             with suppress(DeviceFault):
                 self.arm.set_output(io, 0)
         vs = np.array([self.v_of(pose, centre) for pose in poses])
-        cleaned = clean_pose_log(times, vs, self.pose_smoothing_s, self._steady(plan, ends))
+        steady = self._steady(plan, ends)
+        cleaned = clean_pose_log(times, vs, self.pose_smoothing_s, steady)
         # the TCP enters the output's radius this far before the point it was armed at
         edge_v = sync_v - direction * station.sync_radius_mm
-        row_t, k_edge, t_edge = self._row_times(batch, plan, cleaned, edge_v, direction)
+        row_t, k_edge, t_edge = self._row_times(batch, plan, cleaned, edge_v, direction,
+                                                steady)
         kept = self._over_patch(row_t, cleaned, plan, direction)
         tc = batch.trigger_count.astype(np.int64)
         u_head = self.head_u(plan)
@@ -217,9 +219,12 @@ class CellProfiler:
         return hm, info
 
     def _row_times(self, batch: TimedLjxBatch, plan: AcquisitionPlan, log: CleanedLog,
-                   edge_v: float, direction: int) -> tuple[np.ndarray, int, float]:
+                   edge_v: float, direction: int,
+                   steady: tuple[float, float]) -> tuple[np.ndarray, int, float]:
         """Each profile's trigger instant on the arm's clock ((N,) s), the index of the first
-        profile after the sync edge, and the edge's arm time (see the module docstring)."""
+        profile after the sync edge, and the edge's arm time (see the module docstring).
+        `steady` is the stretch of v crossed at constant speed (the log's kept range): a sync
+        point in it before the log's first sample there is dated at that speed."""
         enc = batch.encoder_count.astype(np.int64)
         changed = np.flatnonzero(enc != enc[0])
         io = self.cfg.poses.scan.sync_output
@@ -235,11 +240,12 @@ class CellProfiler:
             raise DeviceFault(self.ljx.name, f"the encoder count took {len(values)} values "
                                              f"({values[:5]}) during one sweep; one sync edge "
                                              "was expected")
-        t, v = log.times, log.v * direction
-        if len(t) < 2 or not v[0] <= edge_v * direction <= v[-1]:
+        start = steady[0] if direction > 0 else -steady[1]
+        at = time_at(CleanedLog(log.times, log.v * direction), edge_v * direction, start)
+        if at is None:
             raise DeviceFault(self.arm.name, f"the pose log's steady stretch does not reach the "
                                              f"sync point v = {edge_v:g} mm")
-        t_edge = float(np.interp(edge_v * direction, v, t)) + self.cfg.poses.scan.sync_lag_s
+        t_edge = at + self.cfg.poses.scan.sync_lag_s
         ticks = batch.trigger_count.astype(np.int64) - int(batch.trigger_count[k])
         return t_edge + (ticks + 0.5) / plan.f_s_hz, k, t_edge
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from app.cell.pose_log import clean_pose_log
+from app.cell.pose_log import CleanedLog, clean_pose_log, time_at
 
 SPEED = 100.0     # mm/s
 
@@ -57,3 +57,29 @@ def test_a_v_range_keeps_only_the_steady_stretch_before_smoothing() -> None:
     assert np.abs(steady.v - np.interp(steady.times, t, v)).max() < 1e-9
     near_corner = (t > ramp) & (t < ramp + 0.03)
     assert np.abs(whole.v - v)[near_corner].max() > 1e-3     # what the trim avoids
+
+
+def constant_speed_log(v0: float, n: int = 20, speed: float = 50.0,
+                       period: float = 0.005) -> CleanedLog:
+    t = 10.0 + period * np.arange(n)
+    return CleanedLog(t, v0 + speed * (t - 10.0))
+
+
+def test_a_point_inside_the_log_is_interpolated() -> None:
+    log = constant_speed_log(-20.0)
+    assert time_at(log, -19.5) == pytest.approx(10.01)
+
+
+def test_a_sync_point_between_the_steady_start_and_its_first_sample_is_at_constant_speed() -> None:
+    # samples 0.25 mm apart; the stretch kept starts at -20.3, its first sample at -20.0: the
+    # sync point at -20.05 lies between them, where the arm moved at the same constant speed
+    log = constant_speed_log(-20.0, speed=50.0)
+    assert time_at(log, -20.05, v_from=-20.3) == pytest.approx(10.0 - 0.05 / 50.0)
+
+
+def test_a_point_before_the_steady_stretch_or_beyond_a_sample_spacing_is_not_dated() -> None:
+    log = constant_speed_log(-20.0, speed=50.0)         # 0.25 mm between samples
+    assert time_at(log, -20.05) is None                 # the steady start unknown: no guess
+    assert time_at(log, -20.5, v_from=-20.6) is None    # two spacings before the first sample
+    assert time_at(log, -20.05, v_from=-20.02) is None  # before the stretch itself
+    assert time_at(log, 0.0, v_from=-20.3) is None      # past its end
