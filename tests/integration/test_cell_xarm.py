@@ -121,13 +121,17 @@ def test_the_fake_remembers_where_the_arm_was_for_a_sensor_model(
     arm, fake = still
     start = arm.position()
     arm.move_to(Pose(x=start.x + 40.0, y=start.y, z=start.z), speed_mm_s=100.0)
-    sent = [r.at for r in fake.requests if r.name == "MOVE_LINE"][-1]
-    t1 = time.monotonic()
-    arm.move_to(Pose(x=start.x + 40.0, y=start.y + 20.0, z=start.z), speed_mm_s=100.0)
     # 40 mm at 100 mm/s ramping at the configured 2000 mm/s^2: (0.4 + 0.05) s * TIME_FACTOR,
     # symmetric about its midpoint; 1.25 mm into the ramp-up after a quarter of the ramp
     duration, ramp = 0.45 * TIME_FACTOR, 0.05 * TIME_FACTOR
-    # where the fake was when the move was sent (the SDK's own reading can lag a report
+    # the first move's start on the fake's clock, from its own end (not from when the
+    # request arrived: the fake may plan the motion a moment later on a busy host)
+    end = fake.last_motion_end()
+    assert end is not None
+    sent = end - duration
+    t1 = time.monotonic()
+    arm.move_to(Pose(x=start.x + 40.0, y=start.y + 20.0, z=start.z), speed_mm_s=100.0)
+    # where the fake was when the move began (the SDK's own reading can lag a report
     # behind when an earlier test's motion has just ended)
     x0, y0 = fake.pose_at(sent)[:2]
     assert fake.pose_at(sent + duration / 2)[0] == pytest.approx(x0 + 20.0, abs=0.5)
